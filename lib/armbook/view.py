@@ -5,6 +5,11 @@ shadows, reflections and multisampling make each frame about 20 times slower. A
 :class:`MujocoView` switches all three off, keeps a single ``mujoco.Renderer`` for its whole
 life, and writes each frame as JPEG into one ``ipywidgets.Image`` that it updates in place.
 
+Every GL call (making the renderer, rendering, closing) runs on armbook's one GL thread
+(:data:`armbook._gl.GL_THREAD`), so a view made in a cell keeps working when JupyterLab calls
+a slider callback from another thread. If a render fails anyway, the picture itself says so
+(:func:`error_frame`): the reader sees the message in the view, not only in a log.
+
 If no OpenGL context can be made at all, the view falls back to a plain matplotlib drawing
 of the kinematic chain (body origins joined parent to child, sites as dots) and says so once.
 """
@@ -13,6 +18,9 @@ from __future__ import annotations
 
 import io
 import os
+import textwrap
+import warnings
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -20,7 +28,9 @@ import ipywidgets as widgets
 import mujoco
 import numpy as np
 from PIL import Image as PILImage
+from PIL import ImageDraw
 
+from armbook._gl import GL_THREAD
 from armbook.models import name_to_id
 
 #: Set ``ARMBOOK_NO_GL=1`` to force the chain-drawing fallback (used by the tests).
@@ -55,12 +65,26 @@ def encode_jpeg(pixels: np.ndarray, quality: int = 85) -> bytes:
     return buf.getvalue()
 
 
+def error_frame(width: int, height: int, message: str) -> np.ndarray:
+    """An (H, W, 3) uint8 picture that shows ``message`` in dark red on light grey."""
+    picture = PILImage.new("RGB", (width, height), (236, 236, 236))
+    draw = ImageDraw.Draw(picture)
+    lines = textwrap.wrap(message, width=max(20, width // 7))[: max(1, height // 14 - 1)]
+    draw.multiline_text((8, 8), "\n".join(lines), fill=(150, 0, 0), spacing=3)
+    return np.asarray(picture)
+
+
 def make_renderer(model: mujoco.MjModel, width: int, height: int, cpu_friendly: bool = True) -> mujoco.Renderer:
-    """A ``mujoco.Renderer``; with ``cpu_friendly`` no multisampling, shadows or reflections.
+    """A ``mujoco.Renderer`` made on the GL thread; with ``cpu_friendly`` no multisampling,
+    shadows or reflections.
 
     Multisampling is fixed when the GL context is made, from ``model.vis.quality.offsamples``,
     so it is set to 0 for the creation only and the model is left as it was.
     """
+    return GL_THREAD.call(_make_renderer, model, width, height, cpu_friendly)
+
+
+def _make_renderer(model: mujoco.MjModel, width: int, height: int, cpu_friendly: bool) -> mujoco.Renderer:
     saved = int(model.vis.quality.offsamples)
     if cpu_friendly:
         model.vis.quality.offsamples = 0
@@ -91,8 +115,8 @@ class MujocoView:
         model: mujoco.MjModel,
         data: mujoco.MjData,
         *,
-        width: int = 320,
-        height: int = 240,
+        width: int = 480,
+        height: int = 360,
         camera: str | FreeCamera | None = None,
         cpu_friendly: bool = True,
         overlays: list[Overlay] | None = None,
@@ -119,37 +143,63 @@ class MujocoView:
         if self.renderer is None:
             self._drawing = ChainDrawing(model, self.width, self.height)
             _announce_fallback(self.fallback_reason)
+        else:  # a view that is garbage-collected frees its context on the GL thread
+            self._finalizer = weakref.finalize(self, GL_THREAD.post, _close_renderer, self.renderer)
+        #: The message of the last failed render, or None when the picture is current.
+        self.error: str | None = None
         self.image = widgets.Image(format="jpeg", width=self.width, height=self.height)
         self.update()
 
     @property
     def uses_fallback(self) -> bool:
         """True when frames are matplotlib chain drawings because no GL context could be made."""
-        return self.renderer is None
+        return self.fallback_reason is not None
 
     def frame(self) -> np.ndarray:
         """Render the current state of ``data`` (kinematics must be up to date) as (H, W, 3) uint8."""
-        if self.renderer is None:
+        if self.uses_fallback:
             return self._drawing.draw(self.data, self.camera)
+        if self.renderer is None:
+            raise RuntimeError("this view was closed; make a new MujocoView to render again")
+        return GL_THREAD.call(self._render)
+
+    def _render(self) -> np.ndarray:  # runs on the GL thread
         self.renderer.update_scene(self.data, camera=self.camera)
         for overlay in self.overlays:
             overlay(self.renderer.scene)
         return self.renderer.render()
 
     def update(self) -> None:
-        """Recompute kinematics from ``data.qpos``, render, and put the JPEG into :attr:`image`."""
+        """Recompute kinematics from ``data.qpos``, render, and put the JPEG into :attr:`image`.
+
+        A failed render does not raise: the picture becomes a message saying what failed (and
+        :attr:`error` holds it), so the reader sees it in the view itself; a warning also
+        reaches the cell's output (or JupyterLab's Log Console, from a slider).
+        """
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_camlight(self.model, self.data)
-        self.image.value = encode_jpeg(self.frame())
+        try:
+            pixels = self.frame()
+            self.error = None
+        except Exception as err:  # noqa: BLE001  (shown to the reader, see the docstring)
+            self.error = f"armbook: this view could not render ({type(err).__name__}: {err})"
+            warnings.warn(self.error, RuntimeWarning, stacklevel=2)  # and in the cell or the Log Console
+            pixels = error_frame(self.width, self.height, self.error)
+        self.image.value = encode_jpeg(pixels)
 
     def close(self) -> None:
         """Release the GL context (the view cannot render afterwards)."""
         if self.renderer is not None:
-            self.renderer.close()
+            self._finalizer.detach()
+            GL_THREAD.call(_close_renderer, self.renderer)
             self.renderer = None
 
     def _repr_mimebundle_(self, **kwargs):
         return self.image._repr_mimebundle_(**kwargs)
+
+
+def _close_renderer(renderer: mujoco.Renderer) -> None:  # runs on the GL thread
+    renderer.close()
 
 
 def _announce_fallback(reason: str | None) -> None:

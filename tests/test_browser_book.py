@@ -6,9 +6,12 @@ and each pre-rendered scrubber showing a different frame when it is moved.
 
 from __future__ import annotations
 
+import json
+import re
+from html.parser import HTMLParser
+
 import nbformat
 import pytest
-
 from armbook.export import book_notebooks, export_book, page_name
 from browser import CHROMIUM_ARGS, require_browser
 
@@ -91,3 +94,64 @@ def test_navigation_links_follow_reading_order(book):
     for before, after in zip(chapters, chapters[1:]):
         assert f'rel="next" href="{after}"' in (book / before).read_text()
         assert f'rel="prev" href="{before}"' in (book / after).read_text()
+
+
+class _VisibleText(HTMLParser):
+    """The text a person sees in an HTML fragment: tags dropped, entities decoded."""
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.parts: list[str] = []
+
+    def handle_data(self, data: str) -> None:
+        self.parts.append(data)
+
+
+def visible_text(fragment: str) -> str:
+    parser = _VisibleText()
+    parser.feed(fragment)
+    parser.close()
+    return "".join(parser.parts)
+
+
+def squash(text: str) -> str:
+    """Text without any white space (a table's cells are tab-separated in innerText)."""
+    return re.sub(r"[\s\u00a0]+", "", text)
+
+
+def scrubber_payloads(page_html: str) -> list[dict]:
+    """Each scrubber's frames, labels and captions, parsed in Python the way JSON.parse reads them."""
+    return [json.loads(m) for m in
+            re.findall(r"<script[^>]*class=\"armbook-data\"[^>]*>(.*?)</script>", page_html, re.S)]
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_every_scrubber_frame_shows_the_right_text(book, offline_context, name):
+    """For every frame of every scrubber, what a person reads (label and readout) is that frame's
+    text, not its HTML source, and the pictures are that frame's pictures."""
+    payloads = scrubber_payloads((book / name).read_text(encoding="utf-8"))
+    page, problems = open_page(offline_context, (book / name).as_uri())
+    scrubbers = page.locator(".armbook-scrubber")
+    assert scrubbers.count() == len(payloads)
+    for k, payload in enumerate(payloads):
+        shown = scrubbers.nth(k).evaluate("""root => {
+            const range = root.querySelector("input.armbook-range"), out = [];
+            for (let i = 0; i <= parseInt(range.max, 10); i++) {
+                range.value = i; range.dispatchEvent(new Event("input"));
+                out.push({label: root.querySelector(".armbook-label").innerText,
+                          caption: root.querySelector(".armbook-caption").innerText,
+                          srcs: Array.from(root.querySelectorAll("img.armbook-frame")).map(img => img.src)});
+            }
+            return out;
+        }""")
+        assert len(shown) == len(payload["frames"])
+        for i, frame in enumerate(shown):
+            where = f"{name}, scrubber {k}, frame {i}"
+            assert frame["label"] == payload["labels"][i], where
+            assert frame["srcs"] == payload["frames"][i], where
+            if payload["captions"]:
+                expected = visible_text(payload["captions"][i])
+                assert squash(frame["caption"]) == squash(expected), f"{where}: the readout shows {frame['caption'][:120]!r}"
+                assert not re.search(r"<[a-z/]|&[a-z]+;|&#", frame["caption"]), f"{where}: markup in the readout"
+    assert problems == []
+    page.close()

@@ -6,7 +6,6 @@ import re
 import ipywidgets as widgets
 import numpy as np
 import pytest
-
 from armbook.demo import Demo
 from armbook.demos.workspace import annulus_explorer, mujoco_tip_trace
 
@@ -15,7 +14,7 @@ WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
 
 def frames_of(html: str) -> list:
     payload = re.search(r'<script type="application/json" class="armbook-data">(.*?)</script>', html, re.S).group(1)
-    return json.loads(payload.replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&"))["frames"]
+    return json.loads(payload)["frames"]  # exactly what the browser's JSON.parse sees
 
 
 def test_offline_frames_differ_and_control_is_restored():

@@ -4,8 +4,14 @@ import re
 
 import nbformat
 import pytest
-
-from armbook.export import WIDGET_MIME, book_notebooks, export_book, external_resources, page_name, strip_live_widgets
+from armbook.export import (
+    WIDGET_MIME,
+    book_notebooks,
+    export_book,
+    external_resources,
+    page_name,
+    strip_live_widgets,
+)
 
 
 @pytest.fixture(scope="module")
@@ -62,3 +68,22 @@ def test_mathjax_is_shipped_with_the_book(exported):
 def test_external_resources_finds_network_loads():
     page = '<script src="https://cdn.example/x.js"></script><img src="//cdn.example/a.png"><a href="https://mujoco.org">ok</a>'
     assert external_resources(page) == ["https://cdn.example/x.js", "//cdn.example/a.png"]
+
+
+def test_export_writes_into_the_current_checkout_and_says_where(tmp_path, monkeypatch, capsys):
+    """Run from another checkout (here: a folder with one notebook), the book goes to *its* build/html."""
+    from armbook.export import main
+
+    other = tmp_path / "second-checkout"
+    (other / "notebooks").mkdir(parents=True)
+    nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_markdown_cell("# A chapter of the other checkout"))
+    nbformat.write(nb, other / "notebooks" / "01_only.ipynb")
+    monkeypatch.chdir(other)
+    assert main([]) == 0
+    page = other / "build" / "html" / "01_only.html"
+    assert page.is_file() and "A chapter of the other checkout" in page.read_text()
+    assert str(other / "build" / "html") in capsys.readouterr().out
+    custom = tmp_path / "elsewhere"
+    assert main(["--out", str(custom)]) == 0
+    assert (custom / "01_only.html").is_file()

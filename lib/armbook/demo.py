@@ -36,6 +36,17 @@ def data_uri(image: widgets.Image) -> str:
     return f"data:{mime};base64,{base64.b64encode(bytes(image.value)).decode('ascii')}"
 
 
+def script_safe_json(payload: str) -> str:
+    """JSON text that can stand inside a ``<script>`` element and still parse to the same value.
+
+    A browser does not decode HTML entities inside ``<script>``, so escaping with
+    ``html.escape`` would hand ``&lt;`` to ``JSON.parse`` as four characters. JSON's own
+    ``\\uXXXX`` escapes for ``<``, ``>`` and ``&`` keep ``</script>`` out of the text and decode
+    back exactly.
+    """
+    return payload.replace("&", "\\u0026").replace("<", "\\u003c").replace(">", "\\u003e")
+
+
 @dataclass
 class Scrubber:
     """Pre-rendered frames and a range control that steps through them, as static HTML."""
@@ -65,7 +76,7 @@ class Scrubber:
 <span class="armbook-label" style="margin-left:8px;font-family:monospace">{html.escape(self.labels[k])}</span>
 <div class="armbook-images" style="margin-top:6px">{imgs}</div>
 <div class="armbook-caption" style="font-family:monospace;font-size:90%;margin-top:4px">{caption}</div>
-<script type="application/json" class="armbook-data">{html.escape(payload, quote=False)}</script>
+<script type="application/json" class="armbook-data">{script_safe_json(payload)}</script>
 <script>
 (function () {{
   var root = document.getElementById("{uid}");

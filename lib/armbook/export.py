@@ -51,8 +51,16 @@ NAV_STYLE = ("display:flex;justify-content:space-between;max-width:1000px;margin
              "font-family:sans-serif;border:1px solid #ddd;border-radius:4px;background:#fafafa")
 
 
-def book_notebooks(folder: Path = NOTEBOOKS_DIR) -> list[Path]:
+def book_root() -> Path:
+    """The checkout to export: the current folder if it holds ``notebooks/``, else the one armbook
+    is installed from (so a second checkout run with the first one's environment exports itself)."""
+    here = Path.cwd()
+    return here if (here / "notebooks").is_dir() else REPO_ROOT
+
+
+def book_notebooks(folder: Path | None = None) -> list[Path]:
     """The book's notebooks in reading order (file names start with their chapter number)."""
+    folder = book_root() / "notebooks" if folder is None else folder
     return sorted(p for p in folder.glob("*.ipynb") if not p.name.startswith("."))
 
 
@@ -154,7 +162,7 @@ def export_book(out_dir: Path, notebooks: list[Path] | None = None) -> list[Path
     """Export ``notebooks`` (default: the whole book) into ``out_dir``; return the pages written."""
     notebooks = sorted(notebooks) if notebooks else book_notebooks()
     if not notebooks:
-        raise FileNotFoundError(f"no notebooks found in {NOTEBOOKS_DIR}")
+        raise FileNotFoundError(f"no notebooks found in {book_root() / 'notebooks'}")
     out_dir.mkdir(parents=True, exist_ok=True)
     copy_mathjax(out_dir)
     exporter = HTMLExporter(template_name="lab", mathjax_url=MATHJAX_URL)
@@ -197,9 +205,11 @@ def folder_size(folder: Path) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Export the armbook notebooks to a static, offline HTML book.")
-    parser.add_argument("--out", type=Path, default=REPO_ROOT / "build" / "html", help="output folder")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output folder (default: build/html in the checkout being exported)")
     parser.add_argument("notebooks", nargs="*", type=Path, help="notebooks to export (default: all)")
     args = parser.parse_args(argv)
+    args.out = (args.out or book_root() / "build" / "html").resolve()
     t0 = time.perf_counter()
     pages = export_book(args.out, args.notebooks)
     seconds = time.perf_counter() - t0

@@ -85,8 +85,9 @@
 
     <!-- Side view: looks along +Y, image right = +X, image up = +Z (same convention
          as the planar models), so the arm reaches to the left of the picture. It frames
-         x in about [-0.9, 0.6] and z in about [-0.09, 1.03]: the arm in any pose. -->
-    <camera name="side" pos="-0.15 -1.35 0.47" xyaxes="1 0 0 0 0 1" fovy="45"/>
+         x in about [-0.98, 0.68] and z in about [-0.15, 1.09]: the arm in any pose, with a
+         margin above its highest reach (1.0 m). -->
+    <camera name="side" pos="-0.15 -1.5 0.47" xyaxes="1 0 0 0 0 1" fovy="45"/>
     <!-- Oblique view from the front-left, above the shoulder height. -->
     <camera name="iso" pos="-1.15 -1.05 1.0"
             xyaxes="0.7071 -0.7071 0 0.2495 0.2495 0.9357" fovy="45"/>

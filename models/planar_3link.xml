@@ -29,7 +29,7 @@
 
   <default>
     <joint type="hinge" axis="0 1 0" limited="true" damping="0.05"/>
-    <geom type="capsule" size="0.025" contype="0" conaffinity="0"/>
+    <geom type="capsule" size="0.035" contype="0" conaffinity="0"/>
   </default>
 
   <asset>
@@ -37,7 +37,10 @@
     <material name="seg1"     rgba="0.95 0.55 0.10 1"/>  <!-- orange -->
     <material name="seg2"     rgba="0.20 0.45 0.90 1"/>  <!-- blue -->
     <material name="seg3"     rgba="0.20 0.75 0.30 1"/>  <!-- green -->
-    <material name="backdrop" rgba="0.93 0.94 0.96 1"/>
+    <!-- A 10 cm grid on the backdrop gives the picture a scale: each square is 0.1 m. -->
+    <texture name="grid" type="2d" builtin="checker" width="64" height="64" rgb1="0.95 0.96 0.97"
+             rgb2="0.95 0.96 0.97" mark="edge" markrgb="0.72 0.75 0.80"/>
+    <material name="backdrop" texture="grid" texrepeat="30 30" rgba="1 1 1 1"/>
     <material name="hub"      rgba="0.35 0.35 0.38 1"/>  <!-- joint markers -->
     <material name="tipmark"  rgba="0.90 0.10 0.10 1"/>
   </asset>

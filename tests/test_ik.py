@@ -7,7 +7,6 @@ import sys
 import mujoco
 import numpy as np
 import pytest
-
 from armbook.fk import KinematicChain
 from armbook.frames import rot_axis
 from armbook.ik import IKSolver, dls_step, orientation_error, path_joints, solve_ik
@@ -263,10 +262,16 @@ def test_solution_browser_marks_limit_breaks():
     demo = solution_browser(chain.fk(np.radians([20.0, -35.0, 40.0, 10.0, -60.0, 15.0])))
     slider = demo.controls["solution"]
     assert slider.max == 7
-    frames = set()
+    import io
+
+    from PIL import Image
+
+    frames = []
     for k in range(slider.max + 1):
         slider.value = k
-        frames.add(bytes(demo.images[0].value))
+        pixels = np.asarray(Image.open(io.BytesIO(bytes(demo.images[0].value))).convert("L"), float)
+        if all(np.abs(pixels - f).mean() > 1.0 for f in frames):  # a new picture, not JPEG noise
+            frames.append(pixels)
         assert "background:#eef" in demo.caption.value
     # 4 distinct pictures: a wrist-flip pair differs by half a turn of J4 and of J6, and arm6's
     # wrist and gripper shapes look the same after a half turn, so only the table tells them apart

@@ -7,7 +7,6 @@ import sys
 import mujoco
 import numpy as np
 import pytest
-
 from armbook.jacobian import site_jacobian
 from armbook.joints import check_q, scalar_joints, set_q
 from armbook.models import load
@@ -445,13 +444,14 @@ def test_exercise_4_checker():
 
 
 def test_sweep_demo_updates_in_place():
-    from armbook.demos.singularity import LogSliderControl, sweep_explorer
+    import ipywidgets as widgets
+    from armbook.demos.singularity import sweep_explorer
 
     demo = sweep_explorer(eps=0.01, n_grid=30)
     view_image, plot_image = demo.images
     figure, lines = demo.curves.view.figure, list(demo.curves.view.ax.lines)
     eps = demo.controls["eps"]
-    assert isinstance(eps, LogSliderControl) and (eps.min, eps.max) == (1e-4, 1.0)
+    assert isinstance(eps, widgets.FloatLogSlider) and (eps.min, eps.max) == (-4, 0)  # exponents of 10
     assert "7.89 rad" in demo.caption.value
     before = (view_image.value, plot_image.value, demo.curves.now_pinv.get_ydata()[0])
     eps.value = 0.001

@@ -4,7 +4,6 @@ import math
 
 import numpy as np
 import pytest
-
 from armbook.models import load
 from armbook.sliders import JointSliders
 from armbook.view import MujocoView
@@ -42,3 +41,35 @@ def test_set_moves_all_sliders_with_one_update():
     np.testing.assert_allclose(panel.q, [0.5, -0.25], atol=1e-9)
     with pytest.raises(ValueError, match="expected 2"):
         panel.set([0.1, 0.2, 0.3])
+
+
+def test_value_sliders_refuse_values_they_cannot_show():
+    """An ipywidgets slider clamps a value outside its range without a word; ours refuse it."""
+    import ipywidgets as widgets
+    from armbook.sliders import ControlRangeError, value_slider
+
+    with pytest.raises(ControlRangeError, match=r"λ \[m/rad\]: 0.5 lies outside the control's range \[0.002, 0.1\]"):
+        value_slider("λ [m/rad]", 0.5, 0.002, 0.1, 0.001)
+    with pytest.raises(ControlRangeError, match=r"ε \[rad\]: 1e-06 lies outside .*\[0.0001, 1\]"):
+        value_slider("ε [rad]", 1e-6, 1e-4, 1.0, 0.02, log=True)
+    with pytest.raises(ControlRangeError, match="not a finite number"):
+        value_slider("ε [rad]", float("nan"), 1e-4, 1.0, 0.02, log=True)
+    with pytest.raises(TypeError, match="x \\[m\\]: expected a real number"):
+        value_slider("x [m]", "0.3", -0.8, 0.8, 0.01)
+    s = value_slider("ε [rad]", 0.01, 1e-4, 1.0, 0.02, log=True)
+    assert isinstance(s, widgets.FloatLogSlider) and s.value == pytest.approx(0.01)
+
+
+def test_demos_refuse_out_of_range_starting_values():
+    from armbook.demos.ik import follow_target
+    from armbook.demos.singularity import sweep_explorer
+    from armbook.sliders import ControlRangeError
+
+    with pytest.raises(ControlRangeError, match=r"λ \[m/rad\]: 0.5 lies outside"):
+        sweep_explorer(lam=0.5, n_grid=10)
+    with pytest.raises(ControlRangeError, match=r"ε \[rad\]: 1e-06 lies outside"):
+        sweep_explorer(eps=1e-6, n_grid=10)
+    with pytest.raises(ControlRangeError, match="not a finite number"):
+        sweep_explorer(eps=float("nan"), n_grid=10)
+    with pytest.raises(ControlRangeError, match=r"x \[m\]: 5 lies outside the control's range \[-0.8, 0.8\]"):
+        follow_target(start=(5.0, 0.15, 0.3))

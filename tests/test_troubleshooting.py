@@ -9,16 +9,21 @@ import math
 import mujoco
 import numpy as np
 import pytest
-
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver, orientation_error, solve_ik
 from armbook.ik_analytic import SphericalWristIK, angle_difference, select_solution
 from armbook.jacobian import site_jacobian
 from armbook.joints import JointRangeError, check_q, set_q
 from armbook.models import UnknownNameError, load, site_id
+from armbook.plots import StaticFigure
 from armbook.singularity import near_straight_q, planar_jacobian, sigma_min
-from armbook.troubleshooting import (GalleryFigure, NaiveRun, chain_lengths, distinct_configurations, error_figure,
-                                     naive_ik)
+from armbook.troubleshooting import (
+    NaiveRun,
+    chain_lengths,
+    distinct_configurations,
+    error_figure,
+    naive_ik,
+)
 from armbook.workspace import quick_distance_test
 
 Q_GOAL = np.radians([20.0, -35.0, 40.0, 10.0, -60.0, 15.0])
@@ -283,7 +288,7 @@ def test_distinct_configurations_compares_modulo_two_pi():
 
 def test_error_figure_is_a_png_with_a_stable_text_form():
     fig = error_figure({"panel A": {"x": [1.0, 0.1, 0.01]}, "panel B": {"y": [3, 2, 1]}}, tol=1e-3)
-    assert isinstance(fig, GalleryFigure)
+    assert isinstance(fig, StaticFigure)
     assert fig._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n"
     assert repr(fig) == "<figure: panel A; panel B>"
     assert len(fig.figure.axes) == 2

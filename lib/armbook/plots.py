@@ -15,13 +15,34 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.text import Text
 from PIL import Image as PILImage
+
+#: The smallest text a figure of the book shows, in screen pixels. JupyterLab's body text is
+#: 14 px; labels, ticks and legends at 13 px or more read as easily as the prose next to them.
+MIN_TEXT_PX = 13.0
+
+#: Resolution of the book's figures (pixels per inch): a 4 x 3 inch figure is 400 x 300 px.
+DPI = 100
+
+
+def legible(figure: Figure, min_px: float = MIN_TEXT_PX) -> Figure:
+    """Raise every text of ``figure`` that would be smaller than ``min_px`` on screen to ``min_px``.
+
+    A font size in points covers ``size * dpi / 72`` pixels. Call it before the layout is
+    solved, so that the axes make room for the larger text.
+    """
+    min_pt = min_px * 72.0 / figure.dpi
+    for text in figure.findobj(Text):
+        if text.get_fontsize() < min_pt:  # empty ones too: a title may be filled in later
+            text.set_fontsize(min_pt)
+    return figure
 
 
 class FigureView:
     """One matplotlib figure shown through an ``ipywidgets.Image`` (PNG), refreshed in place."""
 
-    def __init__(self, figsize: tuple[float, float] = (4.0, 4.0), dpi: int = 80, **subplot_kw) -> None:
+    def __init__(self, figsize: tuple[float, float] = (4.0, 4.0), dpi: int = DPI, **subplot_kw) -> None:
         self.figure = Figure(figsize=figsize, dpi=dpi, layout="constrained")
         self.canvas = FigureCanvasAgg(self.figure)
         self.ax = self.figure.add_subplot(**subplot_kw)
@@ -36,6 +57,7 @@ class FigureView:
         milliseconds; once the axes, labels and titles exist, their places no longer change
         with the data, so interactive figures solve it once.
         """
+        legible(self.figure)
         if self.figure.get_layout_engine() is not None:
             self.canvas.draw()
             self.figure.set_layout_engine("none")
@@ -98,6 +120,7 @@ class StaticFigure:
         return self.title
 
     def png(self) -> bytes:
+        legible(self.figure)
         return palette_png(self.canvas, self.colors)
 
     def _repr_png_(self) -> bytes:

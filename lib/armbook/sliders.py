@@ -1,8 +1,12 @@
-"""Joint sliders built from the model: names, ranges and units come from the MJCF file.
+"""Sliders for the demos: joint sliders built from the model, and range-checked value sliders.
 
 Hinges are shown in degrees (the model stores radians), slides in metres. Moving a slider
 writes ``data.qpos`` through :func:`armbook.joints.set_q` and asks the bound view to
 update itself in place; nothing is reloaded or recreated.
+
+An ``ipywidgets`` slider silently clamps a value outside its range (λ = 0.5 on a slider that
+ends at 0.1 becomes 0.1). :func:`value_slider` refuses such a value instead, with the allowed
+range in the message, and refuses NaN and inf before anything reaches the widget protocol.
 """
 
 from __future__ import annotations
@@ -17,6 +21,46 @@ import numpy as np
 from armbook.joints import Joint, get_q, scalar_joints, set_q
 
 
+class ControlRangeError(ValueError):
+    """A demo was given a starting value that its control cannot show."""
+
+
+def checked_value(description: str, value, lo: float, hi: float) -> float:
+    """``value`` as a float if it is a finite real number in [lo, hi]; else a clear error."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{description}: expected a real number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ControlRangeError(f"{description}: {value} is not a finite number")
+    if not lo <= value <= hi:
+        raise ControlRangeError(f"{description}: {value:g} lies outside the control's range [{lo:g}, {hi:g}]; "
+                                "pass a value inside it")
+    return value
+
+
+def value_slider(description: str, value, lo: float, hi: float, step: float, fmt: str = ".3f", *,
+                 width: str = "360px", label_width: str = "70px", log: bool = False,
+                 integer: bool = False) -> widgets.ValueWidget:
+    """A slider over [lo, hi] starting at ``value``, which must lie in the range (no silent clamp).
+
+    ``log=True`` makes a base-10 log slider (lo, hi and step are still in value units; step is
+    the factor per step as a power of ten, e.g. 0.02); ``integer=True`` an integer slider.
+    """
+    value = checked_value(description, value, lo, hi)
+    common = dict(description=description, continuous_update=True,
+                  style={"description_width": label_width}, layout=widgets.Layout(width=width))
+    if integer:
+        if value != int(value):
+            raise ControlRangeError(f"{description}: expected a whole number, got {value:g}")
+        return widgets.IntSlider(value=int(value), min=int(lo), max=int(hi), step=int(step), **common)
+    if log:
+        if lo <= 0:
+            raise ValueError(f"{description}: a log slider needs a positive lower end, got {lo:g}")
+        return widgets.FloatLogSlider(value=value, base=10, min=math.log10(lo), max=math.log10(hi), step=step,
+                                      readout_format=fmt, **common)
+    return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, readout_format=fmt, **common)
+
+
 def joint_slider(joint: Joint, value: float) -> widgets.FloatSlider:
     """A slider for one joint; ``value`` is in model units (rad or m)."""
     if joint.kind == "hinge":
@@ -25,8 +69,9 @@ def joint_slider(joint: Joint, value: float) -> widgets.FloatSlider:
     else:
         lo, hi, v, step, fmt = joint.lower, joint.upper, value, 0.0005, ".4f"
         unit = "m"
+    v = checked_value(f"joint {joint.name} [{unit}]", v, lo, hi)
     return widgets.FloatSlider(
-        value=float(np.clip(v, lo, hi)), min=lo, max=hi, step=step, readout_format=fmt,
+        value=v, min=lo, max=hi, step=step, readout_format=fmt,
         description=f"{joint.name} [{unit}]", continuous_update=True,
         style={"description_width": "110px"}, layout=widgets.Layout(width="420px"),
         tooltip=f"{joint.kind} joint {joint.name}: {lo:{fmt}} .. {hi:{fmt}} {unit}",

@@ -30,6 +30,7 @@ from armbook._checks import finite_vector
 from armbook.ik import path_joints
 from armbook.jacobian import site_jacobian
 from armbook.models import joint_id, site_id
+from armbook.plots import DPI, StaticFigure
 from armbook.singularity import dls_step, pinv_step
 
 STEPS = ("pinv", "dls")
@@ -183,35 +184,12 @@ def distinct_configurations(Q, tol: float = 1e-3) -> list[np.ndarray]:
 # --- the gallery's plots ---------------------------------------------------------------------
 
 
-class GalleryFigure:
-    """A finished matplotlib figure shown once as a PNG; its text form is its title (stable for nbval)."""
-
-    def __init__(self, figure: Figure, title: str) -> None:
-        self.figure, self.title = figure, title
-
-    def png(self) -> bytes:
-        import io
-
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-        FigureCanvasAgg(self.figure)
-        buf = io.BytesIO()
-        self.figure.savefig(buf, format="png", dpi=self.figure.dpi)
-        return buf.getvalue()
-
-    def _repr_png_(self) -> bytes:
-        return self.png()
-
-    def __repr__(self) -> str:
-        return f"<figure: {self.title}>"
-
-
 def error_figure(panels: Mapping[str, Mapping[str, Sequence[float]]], *, tol: float | None = None,
-                 ylabel: str = "position error [m]", logy: bool = True) -> GalleryFigure:
+                 ylabel: str = "position error [m]", logy: bool = True) -> StaticFigure:
     """One panel per entry of ``panels`` (title -> {label: values per iteration}), side by side."""
     if not panels:
         raise ValueError("panels must hold at least one panel")
-    fig = Figure(figsize=(4.0 * len(panels), 3.0), dpi=90, layout="constrained")
+    fig = Figure(figsize=(4.0 * len(panels), 3.0), dpi=DPI, layout="constrained")
     axes = fig.subplots(1, len(panels), squeeze=False)[0]
     for ax, (title, curves) in zip(axes, panels.items()):
         for label, values in curves.items():
@@ -226,4 +204,4 @@ def error_figure(panels: Mapping[str, Mapping[str, Sequence[float]]], *, tol: fl
         ax.set_title(title, fontsize=10)
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=7)
-    return GalleryFigure(fig, "; ".join(panels))
+    return StaticFigure(fig, "; ".join(panels))

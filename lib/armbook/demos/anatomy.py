@@ -173,7 +173,7 @@ class ExplorerDemo(Demo):
 
 
 def arm_explorer(home_deg: Mapping[str, float] | None = None, opening: float = 0.015,
-                 show_wrist_axes: bool = True, width: int = 320, height: int = 240) -> ExplorerDemo:
+                 show_wrist_axes: bool = True, width: int = 480, height: int = 360) -> ExplorerDemo:
     """The 6-axis arm with sliders for j1..j6 (deg) and the gripper (m), and a live TCP readout.
 
     ``home_deg`` is the starting pose of the arm joints in degrees (missing joints: 0); the

@@ -15,7 +15,7 @@ from armbook.frames import make_transform, rot_y, transform_point
 from armbook.joints import get_q
 from armbook.models import load, site_id
 from armbook.plots import FigureView, xz_plane_axes
-from armbook.sliders import JointSliders
+from armbook.sliders import JointSliders, value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow
 
 LINK1_COLOUR, LINK2_COLOUR = "tab:blue", "tab:green"
@@ -34,12 +34,6 @@ def tip_by_transforms(q, L1: float, L2: float) -> np.ndarray:
 def _xyz(p) -> str:
     """A position as "(x, y, z)" (or "(x, z)") with 4 decimals and no "-0.0000"."""
     return "(" + ", ".join(f"{round(float(v), 4) + 0.0:.4f}" for v in p) + ")"
-
-
-def _deg_slider(description: str, value: float) -> widgets.FloatSlider:
-    return widgets.FloatSlider(value=value, min=-180.0, max=180.0, step=1.0, readout_format=".0f",
-                               description=description, continuous_update=True,
-                               style={"description_width": "70px"}, layout=widgets.Layout(width="330px"))
 
 
 class TwoLinkPlot:
@@ -84,7 +78,8 @@ def two_link_fk(L1: float = 0.3, L2: float = 0.3, q_deg=(45.0, -30.0)) -> Demo:
     """Sliders q1, q2 (deg) for a planar 2-link arm; the drawing and a formula-vs-transforms
     readout update in place."""
     plot = TwoLinkPlot(L1, L2)
-    controls = {"q1": _deg_slider("q1 [deg]", q_deg[0]), "q2": _deg_slider("q2 [deg]", q_deg[1])}
+    controls = {name: value_slider(f"{name} [deg]", v, -180.0, 180.0, 1.0, ".0f", width="330px")
+                for name, v in zip(("q1", "q2"), q_deg)}
     readout = widgets.HTML()
 
     def redraw(change=None) -> None:

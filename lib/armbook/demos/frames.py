@@ -15,10 +15,18 @@ import mujoco
 import numpy as np
 
 from armbook.demo import Demo
-from armbook.frames import (MovableBase, format_matrix, format_vector, invert_transform, site_pose, transform_point,
-                            xyz_yaw_transform)
+from armbook.frames import (
+    MovableBase,
+    format_matrix,
+    format_vector,
+    invert_transform,
+    site_pose,
+    transform_point,
+    xyz_yaw_transform,
+)
 from armbook.joints import scalar_joints, set_q
 from armbook.models import load, name_to_id
+from armbook.sliders import value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
 
 #: The chapter's pick point, in the base frame (m): the block's centre, 0.02 m above the floor.
@@ -49,12 +57,6 @@ def _fade_bodies(model: mujoco.MjModel, bodies: list[int], alpha: float):
                 g.rgba[3] = alpha
 
     return fade
-
-
-def _slider(description: str, value: float, lo: float, hi: float, step: float, fmt: str) -> widgets.FloatSlider:
-    return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, readout_format=fmt, description=description,
-                               continuous_update=True, style={"description_width": "90px"},
-                               layout=widgets.Layout(width="360px"))
 
 
 def _vec(p) -> str:
@@ -93,10 +95,11 @@ def base_frames_explorer(q_deg=HOVER_Q_DEG, pick_base=PICK_POS_BASE, camera: Fre
     fade = _fade_bodies(model, [base.body, name_to_id(model, "body", "link1")], 0.35)
 
     controls = {
-        "x": _slider("base x [m]", 0.0, -0.4, 0.4, 0.01, ".2f"),
-        "y": _slider("base y [m]", 0.0, -0.4, 0.4, 0.01, ".2f"),
-        "yaw": _slider("base yaw [deg]", 0.0, -180.0, 180.0, 1.0, ".0f"),
-        "j1": _slider("j1 [deg]", float(q_deg[0]), math.degrees(j1.lower), math.degrees(j1.upper), 1.0, ".0f"),
+        "x": value_slider("base x [m]", 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
+        "y": value_slider("base y [m]", 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
+        "yaw": value_slider("base yaw [deg]", 0.0, -180.0, 180.0, 1.0, ".0f", label_width="90px"),
+        "j1": value_slider("j1 [deg]", q_deg[0], math.degrees(j1.lower), math.degrees(j1.upper), 1.0, ".0f",
+                           label_width="90px"),
     }
     readout = widgets.HTML()
 

@@ -16,7 +16,8 @@ from armbook.demo import Demo
 from armbook.ik import IKResult, IKSolver
 from armbook.ik_analytic import AnalyticIK, SphericalWristIK
 from armbook.models import load
-from armbook.plots import FigureView, StaticFigure
+from armbook.plots import DPI, FigureView, StaticFigure
+from armbook.sliders import value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
 
 OK_RGBA = (0.1, 0.75, 0.2, 0.55)
@@ -25,13 +26,7 @@ FAIL_RGBA = (0.9, 0.15, 0.15, 0.8)
 #: A working pose of arm6 (rad): upper arm leaning forward, forearm a little down, tool pointing down.
 HOME_Q = np.array([0.0, -0.3, -0.2, 0.0, -1.07, 0.0])
 #: A view from the arm's front left, a little above the shoulder, that frames the whole reach.
-CAMERA = FreeCamera(lookat=(-0.15, 0.0, 0.38), distance=1.2, azimuth=70.0, elevation=-12.0)
-
-
-def _slider(description: str, value: float, lo: float, hi: float, step: float = 0.01) -> widgets.FloatSlider:
-    return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, readout_format=".2f",
-                               description=description, continuous_update=True,
-                               style={"description_width": "60px"}, layout=widgets.Layout(width="320px"))
+CAMERA = FreeCamera(lookat=(-0.2, 0.0, 0.32), distance=1.35, azimuth=65.0, elevation=-24.0)
 
 
 class ConvergencePlot:
@@ -80,8 +75,9 @@ def follow_target(start=(-0.35, 0.15, 0.30), *, lam: float = 0.02, alpha: float 
     view = MujocoView(model, data, camera=camera, overlays=[marker])
     plot = ConvergencePlot(tol)
     readout = widgets.HTML()
-    controls = {"x": _slider("x [m]", start[0], -0.8, 0.8), "y": _slider("y [m]", start[1], -0.8, 0.8),
-                "z": _slider("z [m]", start[2], -0.3, 1.0)}
+    ranges = {"x": (-0.8, 0.8), "y": (-0.8, 0.8), "z": (-0.3, 1.0)}  # m, around the arm's reach
+    controls = {name: value_slider(f"{name} [m]", v, *ranges[name], 0.01, ".2f", width="320px", label_width="60px")
+                for name, v in zip(ranges, start)}
 
     def resolve(change=None) -> None:
         target[:] = [controls[k].value for k in "xyz"]
@@ -165,7 +161,7 @@ def solutions_table(result: AnalyticIK, highlight: int | None = None) -> str:
 
 def convergence_figure(panels: Mapping[str, Mapping[str, IKResult]], tol: float) -> StaticFigure:
     """One log-scale panel per entry of ``panels`` (title -> {label: result}): error vs iteration."""
-    fig = Figure(figsize=(4.2 * len(panels), 3.3), dpi=90, layout="constrained")
+    fig = Figure(figsize=(4.2 * len(panels), 3.3), dpi=DPI, layout="constrained")
     axes = fig.subplots(1, len(panels), squeeze=False)[0]
     for ax, (title, runs) in zip(axes, panels.items()):
         for label, result in runs.items():
@@ -184,7 +180,7 @@ def count_histogram_figure(counts: Sequence[int], max_count: int = 8) -> StaticF
     """Bar chart: how many poses have 0, 1, ..., max_count solutions within the limits."""
     counts = np.asarray(counts, dtype=int)
     freq = np.bincount(counts, minlength=max_count + 1)
-    fig = Figure(figsize=(4.8, 2.8), dpi=90, layout="constrained")
+    fig = Figure(figsize=(4.8, 2.8), dpi=DPI, layout="constrained")
     ax = fig.subplots()
     bars = ax.bar(np.arange(max_count + 1), freq, color="tab:blue")
     for b, f in zip(bars, freq):

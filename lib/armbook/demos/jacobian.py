@@ -25,10 +25,16 @@ import mujoco
 import numpy as np
 
 from armbook.demo import Demo
-from armbook.jacobian import MACHINE_EPS, ellipse_outline, manipulability, planar_rows, site_jacobian
+from armbook.jacobian import (
+    MACHINE_EPS,
+    ellipse_outline,
+    manipulability,
+    planar_rows,
+    site_jacobian,
+)
 from armbook.joints import scalar_joints, set_hinges_deg, set_q
 from armbook.models import body_id, load, site_id
-from armbook.plots import FigureView, StaticFigure
+from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import JointSliders
 from armbook.view import MujocoView, add_arrow
 
@@ -93,7 +99,7 @@ class PlanarEllipsePlot:
 
     def __init__(self, scale: float = VELOCITY_SCALE, limit: float = 1.3) -> None:
         self.scale = scale
-        self.view = FigureView(figsize=(3.0, 3.0))
+        self.view = FigureView(figsize=(3.6, 3.6))  # wide enough for the title at 13 px
         ax = self.view.ax
         ax.set_aspect("equal")
         ax.set_xlim(-limit, limit)
@@ -129,11 +135,7 @@ class PlanarEllipsePlot:
         self.columns.set_offsets(np.repeat(tip[None, :], J_xz.shape[1], axis=0))
         self.columns.set_UVC(self.scale * J_xz[0], self.scale * J_xz[1])
         self.title.set_text(f"ellipse {{J q̇ : |q̇| = 1}} (x{self.scale:g}), w = {m.w:.3f}")
-        self.view.refresh()
-        if self.view.figure.get_layout_engine() is not None:
-            # The axes never move: keep the constrained layout of the first frame and skip
-            # re-solving it on every move (it is half the cost of a redraw).
-            self.view.figure.set_layout_engine("none")
+        self.view.refresh()  # the first refresh solves the layout once (FigureView.freeze_layout)
 
 
 def planar_readout_html(q, J_pos: np.ndarray) -> str:
@@ -156,7 +158,7 @@ def planar_readout_html(q, J_pos: np.ndarray) -> str:
     )
 
 
-def planar_jacobian_demo(q=CHAPTER_Q, width: int = 320, height: int = 240) -> JacobianDemo:
+def planar_jacobian_demo(q=CHAPTER_Q, width: int = 480, height: int = 360) -> JacobianDemo:
     """The 3-link planar arm with its Jacobian columns drawn at the tip and its velocity ellipse."""
     model, data = load("planar_3link")
     joints = scalar_joints(model)
@@ -225,8 +227,8 @@ def arm6_readout_html(q, J_pos: np.ndarray, J_rot: np.ndarray) -> str:
     )
 
 
-def arm6_jacobian_demo(home_deg: Mapping[str, float] | None = None, width: int = 320,
-                       height: int = 240) -> JacobianDemo:
+def arm6_jacobian_demo(home_deg: Mapping[str, float] | None = None, width: int = 480,
+                       height: int = 360) -> JacobianDemo:
     """The 6-axis arm with the position ellipsoid of J_pos and its semi-axes σ_i u_i at the TCP."""
     model, data = load("arm6")
     arm = scalar_joints(model, list(ARM6_JOINTS))
@@ -272,7 +274,7 @@ def fd_error_figure(eps: np.ndarray, errors: Mapping[str, np.ndarray], u: float 
     """
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(6.4, 4.0), dpi=90, layout="constrained")
+    fig = Figure(figsize=(6.4, 4.0), dpi=DPI, layout="constrained")
     ax = fig.add_subplot()
     styles = {"forward": ("tab:blue", "o"), "central": ("tab:orange", "s"), "rotation": ("tab:green", "^")}
     for label, err in errors.items():
@@ -304,7 +306,7 @@ def linearisation_figure(norms: np.ndarray, errors: Mapping[str, np.ndarray],
     """Log-log plot of the relative error of Δx ≈ J Δq against ‖Δq‖, with horizontal threshold lines."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(6.4, 3.6), dpi=90, layout="constrained")
+    fig = Figure(figsize=(6.4, 3.6), dpi=DPI, layout="constrained")
     ax = fig.add_subplot()
     for (label, err), colour in zip(errors.items(), ("tab:blue", "tab:red", "tab:green")):
         ax.loglog(norms, err, "o-", ms=3, lw=1.2, color=colour, label=label)

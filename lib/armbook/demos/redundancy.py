@@ -23,8 +23,9 @@ from matplotlib.figure import Figure
 from armbook.demo import Demo
 from armbook.ik import IKResult
 from armbook.models import load
-from armbook.plots import FigureView, StaticFigure
+from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.redundancy import PositionTask, SelfMotionPath, limit_margins
+from armbook.sliders import value_slider
 from armbook.view import MujocoView, add_sphere
 
 #: One colour per variant, used in every figure of the chapter.
@@ -51,7 +52,7 @@ def iteration_figure(runs: Mapping[str, IKResult], margins: Mapping[str, Sequenc
     """Left: distance to the target against iteration (log scale), one line per variant, with the
     predicted resting distance of the naive sum. Right: the smallest limit margin of each iterate.
     Both show the first ``show_iterations`` iterations (the legend gives each run's total)."""
-    fig = Figure(figsize=(8.6, 3.3), dpi=90, layout="constrained")
+    fig = Figure(figsize=(8.6, 3.3), dpi=DPI, layout="constrained")
     ax, bx = fig.subplots(1, 2)
     for name, r in runs.items():
         ax.semilogy(np.maximum(r.history, 1e-7), STYLES.get(name, "-"), color=_colour(name), lw=1.6,
@@ -89,7 +90,7 @@ def _ecdf(ax, values, name: str) -> None:
 def distance_distribution_figure(distances: Mapping[str, Sequence[float]], *, chapter_value: float | None = None,
                                  tol: float = 1e-4) -> StaticFigure:
     """The distribution (empirical CDF, log x) of the final distance to the target, one curve per variant."""
-    fig = Figure(figsize=(5.6, 3.2), dpi=90, layout="constrained")
+    fig = Figure(figsize=(5.6, 3.2), dpi=DPI, layout="constrained")
     ax = fig.subplots()
     n = 0
     for name, d in distances.items():
@@ -112,7 +113,7 @@ def distance_distribution_figure(distances: Mapping[str, Sequence[float]], *, ch
 
 def margin_figure(margins: Mapping[str, Sequence[float]]) -> StaticFigure:
     """The distribution (empirical CDF) of the smallest limit margin of the returned q, one curve per variant."""
-    fig = Figure(figsize=(5.6, 3.2), dpi=90, layout="constrained")
+    fig = Figure(figsize=(5.6, 3.2), dpi=DPI, layout="constrained")
     ax = fig.subplots()
     for name, m in margins.items():
         _ecdf(ax, m, name)
@@ -134,7 +135,7 @@ def planar_configurations_figure(motion: PositionTask, targets: Sequence, answer
     Each panel lists every answer's smallest limit margin and the joint it belongs to.
     """
     k = len(targets)
-    fig = Figure(figsize=(3.3 * k, 4.5), dpi=90, layout="constrained")
+    fig = Figure(figsize=(3.3 * k, 4.5), dpi=DPI, layout="constrained")
     axes = np.atleast_1d(fig.subplots(1, k))
     handles = {}
     for ax, target, by_variant in zip(axes, targets, answers):
@@ -247,9 +248,8 @@ def self_motion_explorer(q_start=SELF_MOTION_START, direction=SELF_MOTION_DIRECT
                       overlays=[lambda scene: add_sphere(scene, p_hold_world, 0.035, HOLD_RGBA)])
     plot = SelfMotionPlot(motion, corrected, pure)
     readout = widgets.HTML()
-    slider = widgets.FloatSlider(value=0.0, min=float(corrected.s[0]), max=float(corrected.s[-1]), step=h,
-                                 readout_format=".2f", description="s [rad]", continuous_update=True,
-                                 style={"description_width": "60px"}, layout=widgets.Layout(width="460px"))
+    slider = value_slider("s [rad]", 0.0, float(corrected.s[0]), float(corrected.s[-1]), h, ".2f",
+                          width="460px", label_width="60px")
 
     def show(change=None) -> None:
         s = float(slider.value)

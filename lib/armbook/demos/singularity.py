@@ -7,11 +7,6 @@ the pose one full pinv / DLS step would command.
 
 :func:`arm6_singularity_explorer` moves one joint of the 6-axis arm through a singular pose
 and plots the six singular values of its 6x6 Jacobian, drawing the lost direction at the TCP.
-
-``Demo.offline`` checks scrubber values against a control's ``min``/``max``; for an
-``ipywidgets.FloatLogSlider`` those are *exponents* (min=-4 means 1e-4), so real ε values are
-rejected and exponents would be clamped. :class:`LogSliderControl` gives the demo a view of
-the log slider whose min/max are in value units, without changing :mod:`armbook.demo`.
 """
 
 from __future__ import annotations
@@ -44,50 +39,11 @@ from armbook.singularity import (
     singular_values,
     twist_jacobian,
 )
+from armbook.sliders import value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
 
 PINV_COLOUR, DLS_COLOUR = "#d62728", "#1f77b4"  # matplotlib's tab:red and tab:blue, also valid CSS
 PINV_RGBA, DLS_RGBA = (0.9, 0.15, 0.1, 0.55), (0.1, 0.35, 0.95, 0.75)
-
-
-class LogSliderControl:
-    """A FloatLogSlider seen by :meth:`Demo.offline` with min/max in value units, not exponents."""
-
-    def __init__(self, slider: widgets.FloatLogSlider) -> None:
-        self.slider = slider
-
-    @property
-    def min(self) -> float:
-        return float(self.slider.base ** self.slider.min)
-
-    @property
-    def max(self) -> float:
-        return float(self.slider.base ** self.slider.max)
-
-    @property
-    def value(self) -> float:
-        return float(self.slider.value)
-
-    @value.setter
-    def value(self, v: float) -> None:
-        self.slider.value = float(v)
-
-    @property
-    def description(self) -> str:
-        return self.slider.description
-
-    @property
-    def readout_format(self) -> str:
-        return self.slider.readout_format
-
-
-def _freeze_layout(view: FigureView) -> None:
-    """Lay the figure out once, then switch the layout engine off so that a refresh only redraws.
-
-    The constrained layout takes about half of each redraw, and the axes never move.
-    """
-    view.canvas.draw()
-    view.figure.set_layout_engine("none")
 
 
 def _line(scene: mujoco.MjvScene, p_from, p_to, radius: float, rgba) -> None:
@@ -148,7 +104,7 @@ class SweepCurves:
         ax.legend(loc="upper right", fontsize=6.5, ncol=1)
         self.lam = None
         self.set_lambda(lam, refresh=False)
-        _freeze_layout(self.view)
+        self.view.freeze_layout()
 
     def dls_norms(self, lam: float) -> np.ndarray:
         """Measured ‖Δq_DLS‖ (rad) over the ε grid for damping λ."""
@@ -196,12 +152,8 @@ def sweep_explorer(eps: float = 0.01, lam: float = SWEEP_LAMBDA, n_grid: int = 2
                 _line(scene, (a[0], -0.08, a[1]), (b[0], -0.08, b[1]), 0.012, rgba)
 
     view = MujocoView(model, data, camera="side", overlays=[overlay])
-    eps_slider = widgets.FloatLogSlider(value=eps, base=10, min=-4, max=0, step=0.02, readout_format=".2g",
-                                        description="ε [rad]", continuous_update=True,
-                                        style={"description_width": "70px"}, layout=widgets.Layout(width="360px"))
-    lam_slider = widgets.FloatSlider(value=lam, min=0.002, max=0.1, step=0.001, readout_format=".3f",
-                                     description="λ [m/rad]", continuous_update=True,
-                                     style={"description_width": "70px"}, layout=widgets.Layout(width="360px"))
+    eps_slider = value_slider("ε [rad]", eps, 1e-4, 1.0, 0.02, ".3g", log=True)
+    lam_slider = value_slider("λ [m/rad]", lam, 0.002, 0.1, 0.001, ".3f")
     readout = widgets.HTML()
 
     def update(change=None) -> None:
@@ -227,7 +179,7 @@ def sweep_explorer(eps: float = 0.01, lam: float = SWEEP_LAMBDA, n_grid: int = 2
     update()
     box = widgets.VBox([widgets.HBox([view.image, curves.view.image]), eps_slider, lam_slider, readout])
     demo = Demo(box, images=[view.image, curves.view.image],
-                controls={"eps": LogSliderControl(eps_slider), "lam": lam_slider}, caption=readout)
+                controls={"eps": eps_slider, "lam": lam_slider}, caption=readout)
     demo.view, demo.curves = view, curves  # for tests and benchmarks
     return demo
 
@@ -279,7 +231,7 @@ class SigmaPlot:
         (self.dots,) = ax.plot([], [], "o", color="k", ms=4)
         self.title = ax.set_title("σ_min = 0", fontsize=9)  # placeholder, so that the frozen layout leaves room
         ax.legend(loc="lower left", fontsize=6.5, ncol=3)
-        _freeze_layout(self.view)
+        self.view.freeze_layout()
 
     def mark(self, offset_deg: float, sigma: np.ndarray, title: str) -> None:
         self.cursor.set_xdata([offset_deg, offset_deg])

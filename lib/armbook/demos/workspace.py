@@ -15,17 +15,11 @@ from armbook.ik import ik_2link
 from armbook.joints import set_q
 from armbook.models import load, site_id
 from armbook.plots import FigureView, xz_plane_axes
-from armbook.sliders import JointSliders
+from armbook.sliders import JointSliders, value_slider
 from armbook.view import MujocoView
 from armbook.workspace import annulus_radii, raster_2link, reach_report
 
 REACHABLE, UNREACHABLE = "tab:green", "tab:red"
-
-
-def _slider(description: str, value: float, lo: float, hi: float, step: float = 0.005) -> widgets.FloatSlider:
-    return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, readout_format=".3f",
-                               description=description, continuous_update=True,
-                               style={"description_width": "70px"}, layout=widgets.Layout(width="330px"))
 
 
 class AnnulusPlot:
@@ -71,10 +65,10 @@ def annulus_explorer(L1: float = 0.3, L2: float = 0.25, point=(0.4, 0.2)) -> Dem
     """Sliders for L1, L2 and a test point (x, z); the annulus and the arm redraw in place."""
     plot = AnnulusPlot(L1, L2)
     controls = {
-        "L1": _slider("L1 [m]", L1, 0.05, 0.5),
-        "L2": _slider("L2 [m]", L2, 0.05, 0.5),
-        "x": _slider("x [m]", point[0], -0.95, 0.95),
-        "z": _slider("z [m]", point[1], -0.95, 0.95),
+        "L1": value_slider("L1 [m]", L1, 0.05, 0.5, 0.005, width="330px"),
+        "L2": value_slider("L2 [m]", L2, 0.05, 0.5, 0.005, width="330px"),
+        "x": value_slider("x [m]", point[0], -0.95, 0.95, 0.005, width="330px"),
+        "z": value_slider("z [m]", point[1], -0.95, 0.95, 0.005, width="330px"),
     }
     readout = widgets.HTML()
 
@@ -112,7 +106,7 @@ class TipTrace:
             pts = np.array(self.points)
             self.scatter.set_offsets(pts)
             self.current.set_data([pts[-1, 0]], [pts[-1, 1]])
-            self.title.set_text(f"tip trace: {len(self.points)} points")
+            self.title.set_text(f"tip trace: {len(self.points)} point{'' if len(self.points) == 1 else 's'}")
             self.view.refresh()
 
     def clear(self) -> None:
@@ -143,7 +137,7 @@ def mujoco_tip_trace(model_name: str = "planar_2link", n_explore: int = 400) -> 
 
     panel = JointSliders(model, data, view=view, on_change=[record])
     path = raster_2link(n_explore, [j.lower for j in panel.joints], [j.upper for j in panel.joints])
-    explore = widgets.IntSlider(value=0, min=0, max=n_explore - 1, description="explore",
+    explore = widgets.IntSlider(value=0, min=0, max=n_explore - 1, description="explore step",
                                 continuous_update=True, layout=widgets.Layout(width="420px"),
                                 style={"description_width": "110px"})
 

@@ -22,6 +22,7 @@ from PIL import Image as PILImage
 from armbook.demo import Demo
 from armbook.models import load
 from armbook.plots import FigureView, StaticFigure
+from armbook.sliders import value_slider
 from armbook.view import MujocoView, add_sphere
 from armbook.workspace6 import DensityGrid, DirectionReach, density_grid
 
@@ -386,9 +387,7 @@ def slice_explorer(p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np
     view = MujocoView(model, data, camera="side", overlays=[_slab_overlay(explorer.state)])
 
     controls = {
-        "slice": widgets.FloatSlider(value=0.0, min=-0.70, max=1.00, step=0.01, readout_format=".2f",
-                                     description="slice at [m]", continuous_update=True,
-                                     style={"description_width": "90px"}, layout=widgets.Layout(width="420px")),
+        "slice": value_slider("slice at [m]", 0.0, -0.70, 1.00, 0.01, ".2f", width="420px", label_width="90px"),
         "plane": widgets.ToggleButtons(options=[("XZ slice (moves in y)", "xz"), ("XY slice (moves in z)", "xy")],
                                        value="xz", description="plane", style={"description_width": "90px"}),
         "arm": widgets.ToggleButtons(options=list(SliceExplorer.MODES), value=mode, description="arm",

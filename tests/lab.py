@@ -121,11 +121,11 @@ _STEP_JS = """async (out, [kind, k, key, timeoutMs]) => {
     };
     while (!done() && performance.now() - t0 < timeoutMs) await new Promise(r => requestAnimationFrame(r));
     const seconds = (performance.now() - t0) / 1000;
-    // Then wait until the demo is quiet (no picture or readout changes for 150 ms, at most 5 s):
+    // Then wait until the demo is quiet (no picture or readout changes for 100 ms, at most 5 s):
     // a second picture or a readout may be written after the first picture.
     let last = JSON.stringify(state()), quietSince = performance.now();
     const t1 = performance.now();
-    while (performance.now() - quietSince < 150 && performance.now() - t1 < 5000) {
+    while (performance.now() - quietSince < 100 && performance.now() - t1 < 5000) {
         await new Promise(r => setTimeout(r, 25));
         const now = JSON.stringify(state());
         if (now !== last) { last = now; quietSince = performance.now(); }
@@ -218,6 +218,21 @@ class LabPage:
         return Step(r["name"], *values, r["seconds"], images, " | ".join(before["readouts"]),
                     " | ".join(after["readouts"]), r["done"])
 
+    def readout(self, demo) -> str:
+        """The text of the demo's readouts, as a person reads it."""
+        return " | ".join(demo.evaluate(
+            "out => Array.from(out.querySelectorAll('.widget-html-content')).map(e => e.innerText)"))
+
+    def wait_for_readout(self, demo, value: str, timeout_s: float = 10.0) -> str:
+        """Wait until the readout quotes ``value`` (a busy kernel may write it well after the
+        picture); return the readout as it is then."""
+        deadline = time.perf_counter() + timeout_s
+        text = self.readout(demo)
+        while not quotes(text, value) and time.perf_counter() < deadline:
+            self.page.wait_for_timeout(50)
+            text = self.readout(demo)
+        return text
+
     def controls(self, demo) -> tuple[int, int]:
         """How many sliders and how many buttons (toggle options included) ``demo`` has."""
         return demo.evaluate("""out => [out.querySelectorAll('.widget-slider').length,
@@ -274,9 +289,10 @@ def check_chapter(browser, url: str, settings: str, chapter: str, steps: int = S
                     where = f"{chapter} [{settings}], demo {d}, slider {step.control!r}, {step.before} -> {step.after}"
                     assert step.arrived, f"{where}: the picture did not follow the slider within 20 s"
                     assert step.after != step.before, f"{where}: the slider shows the same value after a step"
-                    if quotes(step.readout_before, step.before):
-                        assert quotes(step.readout_after, step.after), \
-                            f"{where}: the readout still shows the old value: {step.readout_after[:200]!r}"
+                    if quotes(step.readout_before, step.before) and not quotes(step.readout_after, step.after):
+                        readout = page.wait_for_readout(demo, step.after)
+                        assert quotes(readout, step.after), \
+                            f"{where}: after 10 s the readout still shows the old value: {readout[:200]!r}"
                     report["steps"] += 1
                     report["latency_s"].append(round(step.seconds, 4))
                 report["controls"] += 1

@@ -73,3 +73,16 @@ def test_demos_refuse_out_of_range_starting_values():
         sweep_explorer(eps=float("nan"), n_grid=10)
     with pytest.raises(ControlRangeError, match=r"x \[m\]: 5 lies outside the control's range \[-0.8, 0.8\]"):
         follow_target(start=(5.0, 0.15, 0.3))
+
+
+def test_joint_panel_refuses_values_outside_the_joint_range():
+    from armbook.sliders import ControlRangeError
+
+    model, data = load("planar_2link")
+    panel = JointSliders(model, data)
+    before = panel.q.copy()
+    with pytest.raises(ControlRangeError, match=r"lies outside the control's range"):
+        panel.set([0.2, 4.0])  # 229 deg: past the elbow's limit
+    with pytest.raises(ControlRangeError, match="not a finite number"):
+        panel.set([float("nan"), 0.0])
+    assert np.array_equal(panel.q, before)  # nothing moved

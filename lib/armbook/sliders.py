@@ -115,10 +115,15 @@ class JointSliders:
         q = np.asarray(q, float)
         if q.shape != (len(self.joints),):
             raise ValueError(f"expected {len(self.joints)} joint values, got shape {q.shape}")
+        shown = []  # checked first, so that a bad value leaves every slider as it was
+        for j, v in zip(self.joints, q):
+            slider = self.sliders[j.name]
+            shown.append(checked_value(slider.description, math.degrees(v) if j.kind == "hinge" else float(v),
+                                       slider.min, slider.max))
         self._muted = True
         try:
-            for j, v in zip(self.joints, q):
-                self.sliders[j.name].value = math.degrees(v) if j.kind == "hinge" else float(v)
+            for j, v in zip(self.joints, shown):
+                self.sliders[j.name].value = v
         finally:
             self._muted = False
         self._moved()

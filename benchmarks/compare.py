@@ -720,7 +720,7 @@ def profile_section(n: int, model, chain: KinematicChain, analytic: SphericalWri
           ("  of which `numpy.linalg.solve`", "_linalg.py:solve"),
           ("`IKSolver._step` (clamping, incl. dls_step)", "ik.py:_step"),
           ("`IKSolver._advance` (limits, wrapping)", "ik.py:_advance"),
-          ("`ik._rotation_vector`", "ik.py:_rotation_vector"),
+          ("`frames.so3_log` (the orientation error)", "frames.py:so3_log"),
           ("`mujoco.mj_kinematics` (all callers)", "~:<built-in method mujoco._functions.mj_kinematics>")]),
         ("armbook one-pose FK, `KinematicChain.fk(q)` (not used inside the solvers)",
          lambda: [chain.fk(q) for q in Q_prof],

@@ -22,7 +22,8 @@ import numpy as np
 from _timing import median_p95
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver
-from armbook.ik_analytic import SphericalWristIK, angle_difference
+from armbook.frames import angle_difference
+from armbook.ik_analytic import SphericalWristIK
 from armbook.models import load
 
 

@@ -83,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
           f"headless Chromium {shutil.which('chromium') or executable}")
     print(f"machine load (1-min average) before {load_before[0]:.2f}, after {load_after[0]:.2f}; "
           f"{os.cpu_count()} cores")
-    print(f"| demo | median | min | max |\n|---|---|---|---|")
+    print("| demo | median | min | max |\n|---|---|---|---|")
     for what, median, lo, hi in rows:
         print(f"| {what} | {1e3 * median:.0f} ms | {1e3 * lo:.0f} ms | {1e3 * hi:.0f} ms |")
     return 0

@@ -38,9 +38,10 @@ import mujoco
 import numpy as np
 
 from armbook.fk import KinematicChain
+from armbook.frames import so3_log  # the book's one SO(3) log map
 from armbook.jacobian import (MACHINE_EPS, check_exercise_3, dof_table, fd_error_sweep, first_crossing,
                               linearisation_error, load_with_body_first, manipulability, numeric_jacobian,
-                              numeric_pose_jacobian, optimal_step, planar_rows, site_jacobian, so3_log)
+                              numeric_pose_jacobian, optimal_step, planar_rows, site_jacobian)
 from armbook.joints import scalar_joints, set_q
 from armbook.models import load, site_id
 

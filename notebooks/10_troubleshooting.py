@@ -333,7 +333,8 @@ for q in distinct_configurations(converged):
 # warm start moves it a little, and picks the solution the closed form calls nearest:
 
 # %%
-from armbook.ik_analytic import SphericalWristIK, angle_difference, select_solution
+from armbook.frames import angle_difference
+from armbook.ik_analytic import SphericalWristIK, select_solution
 
 analytic = SphericalWristIK(arm, "end_effector")
 q_now = next(s.q for s in analytic.solve(T_goal).solutions if s.branch.startswith("back, elbow up"))

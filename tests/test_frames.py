@@ -30,6 +30,11 @@ from armbook.frames import (
     site_pose,
     transform_point,
     xyz_yaw_transform,
+    angle_difference,
+    rotation_difference,
+    skew,
+    so3_log,
+    wrap_angle,
 )
 from armbook.models import UnknownNameError, load, site_id
 
@@ -386,3 +391,43 @@ def test_base_demo_moves_the_base_and_the_pick_point():
     demo.offline("yaw", [-90.0, 0.0, 90.0])
     assert demo.controls["yaw"].value == 90.0 and len(demo.scrubbers[0].frames) == 3
     assert len(set(demo.scrubbers[0].captions)) == 3
+
+
+def test_so3_log_inverts_the_exponential_to_1e_14_over_the_whole_range():
+    """One log map for the book: full precision for tiny angles, just below π and at π."""
+    rng = np.random.default_rng(3)
+    thetas = [0.0, 1e-12, 1e-9, 1e-7, 1e-4, 0.5, 2.0, math.pi - 1e-3, math.pi - 1e-4, math.pi - 1e-5,
+              math.pi - 1e-7, math.pi]
+    worst = 0.0
+    for theta in thetas:
+        for _ in range(20):
+            axis = rng.normal(size=3)
+            axis /= np.linalg.norm(axis)
+            phi = so3_log(rot_axis(axis, theta))
+            if theta == math.pi and phi @ axis < 0:  # ±axis are the same half turn
+                phi = -phi
+            worst = max(worst, float(np.abs(phi - theta * axis).max()))
+    assert worst < 1e-14
+    assert abs(np.linalg.norm(so3_log(rot_axis([0, 0, 1], 1e-7))) / 1e-7 - 1) < 1e-12
+
+
+def test_so3_log_refuses_what_is_not_a_rotation():
+    with pytest.raises(ValueError, match="shape"):
+        so3_log(np.eye(2))
+    with pytest.raises(ValueError, match="rotation"):
+        so3_log(2 * np.eye(3))  # once returned zeros
+    with pytest.raises(ValueError, match="R_to"):
+        rotation_difference(np.full((3, 3), np.nan), np.eye(3))
+    assert np.allclose(rotation_difference(rot_axis([1, 0, 0], 0.3), np.eye(3)), [0.3, 0, 0])
+
+
+def test_skew_is_the_cross_product_and_wrap_angle_lands_in_minus_pi_to_pi():
+    rng = np.random.default_rng(4)
+    w, v = rng.normal(size=3), rng.normal(size=3)
+    assert np.allclose(skew(w) @ v, np.cross(w, v), atol=1e-15)
+    assert wrap_angle(math.pi) == -math.pi and wrap_angle(3 * math.pi / 2) == pytest.approx(-math.pi / 2)
+    q = rng.uniform(-20, 20, size=1000)
+    wrapped = wrap_angle(q)
+    assert np.all((wrapped >= -math.pi) & (wrapped < math.pi))
+    assert np.allclose(np.cos(wrapped), np.cos(q)) and np.allclose(np.sin(wrapped), np.sin(q))
+    assert np.allclose(angle_difference([0.1, 3.0], [6.2, -3.0]), [0.1 - 6.2 + 2 * math.pi, 6.0 - 2 * math.pi])

@@ -14,8 +14,21 @@ def test_desktops_keep_the_platform_default():
     assert preferred_backend({}, "Windows") is None
 
 
-def test_backend_is_chosen_on_import():
+def run_import(env_changes: dict[str, str | None]) -> str:
+    """MUJOCO_GL as a fresh interpreter sees it after ``import armbook`` (then mujoco)."""
     import os
+    import subprocess
+    import sys
 
-    import armbook
-    assert armbook.GL_BACKEND == (os.environ.get("MUJOCO_GL") or "platform default")
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY", "WAYLAND_DISPLAY")}
+    env.update({k: v for k, v in env_changes.items() if v is not None})
+    code = "import armbook, mujoco, os; print(os.environ.get('MUJOCO_GL', ''), armbook.GL_BACKEND)"
+    return subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout.split()
+
+
+def test_import_picks_egl_headless_and_keeps_the_readers_choice():
+    import platform
+
+    if platform.system() == "Linux":
+        assert run_import({}) == ["egl", "egl"]  # no display: off-screen EGL
+    assert run_import({"MUJOCO_GL": "osmesa"}) == ["osmesa", "osmesa"]  # the reader's value wins

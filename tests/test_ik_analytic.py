@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from armbook.fk import fk_mujoco
+from armbook.frames import angle_difference
 from armbook.ik_analytic import (
     SphericalWristIK,
     analytic_ik,
-    angle_difference,
     landing_study,
     motion_cost,
     select_solution,

@@ -27,9 +27,7 @@ from armbook.jacobian import (
     numeric_pose_jacobian,
     optimal_step,
     planar_rows,
-    rotation_difference,
     site_jacobian,
-    so3_log,
 )
 from armbook.frames import rot_axis
 from armbook.joints import scalar_joints, set_q
@@ -141,21 +139,6 @@ def test_unknown_site_and_joint():
         site_jacobian(model, data, "tool")
     with pytest.raises(UnknownNameError, match="j1"):
         site_jacobian(model, data, "tip", ["j9"])
-
-
-def test_so3_log_inverts_rodrigues_including_tiny_and_half_turns():
-    for theta in [0.0, 1e-9, 1e-6, 1e-3, 0.5, 2.0, math.pi - 1e-6, math.pi]:
-        axis = RNG.normal(size=3)
-        axis /= np.linalg.norm(axis)
-        phi = so3_log(rot_axis(axis, theta))
-        if theta == math.pi:  # ±axis are the same half turn
-            phi = phi if phi @ axis > 0 else -phi
-        assert np.allclose(phi, theta * axis, atol=1e-9, rtol=1e-9), theta
-    # relative accuracy at a tiny angle, where arccos((tr R - 1)/2) would keep only ~8 digits
-    assert abs(np.linalg.norm(so3_log(rot_axis([0, 0, 1], 1e-7))) / 1e-7 - 1) < 1e-9
-    with pytest.raises(ValueError, match="3x3"):
-        so3_log(np.eye(2))
-    assert np.allclose(rotation_difference(rot_axis([1, 0, 0], 0.3), np.eye(3)), [0.3, 0, 0])
 
 
 def test_manipulability_of_a_known_matrix():

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver, orientation_error, solve_ik
-from armbook.ik_analytic import SphericalWristIK, angle_difference, select_solution
+from armbook.frames import angle_difference
+from armbook.ik_analytic import SphericalWristIK, select_solution
 from armbook.jacobian import site_jacobian
 from armbook.joints import JointRangeError, check_q, set_q
 from armbook.models import UnknownNameError, load, site_id

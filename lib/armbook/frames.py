@@ -29,8 +29,6 @@ from armbook.models import UnknownNameError, body_id, joint_id, model_path, name
 #: How far RᵀR may be from I (and a quaternion's norm from 1) before the input is rejected.
 ROTATION_TOLERANCE = 1e-6
 
-_I3 = np.eye(3)
-
 
 def _array(name: str, value, shape: tuple[int, int]) -> np.ndarray:
     try:
@@ -119,29 +117,74 @@ def rot_z(theta: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
+def skew(w) -> np.ndarray:
+    """The cross-product matrix [w]×, so that [w]× v = w × v (for any units of w)."""
+    x, y, z = finite_vector("w", w, 3)
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
 def rot_axis(axis, theta: float) -> np.ndarray:
-    """Rotation by ``theta`` rad about the unit vector ``axis`` (Rodrigues):
-    R = I + sin(θ) K + (1 - cos(θ)) K², with K the cross-product matrix of the axis."""
+    """Rotation by ``theta`` rad about the unit vector ``axis``: the exponential map of SO(3),
+    R = exp([θ a]×) = I + sin(θ) K + (1 - cos(θ)) K² with K = [a]× (Rodrigues)."""
     a = finite_vector("axis", axis, 3)
     n = np.linalg.norm(a)
     if n < 1e-12:
         raise ValueError("axis must be a non-zero vector")
-    x, y, z = a / n
-    K = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    K = skew(a / n)
     return np.eye(3) + np.sin(theta) * K + (1.0 - np.cos(theta)) * (K @ K)
+
+
+def so3_log(R, *, checked: bool = True) -> np.ndarray:
+    """The rotation vector φ = θ a (rad, θ in [0, π]) with R = exp([φ]×): the log map of SO(3).
+
+    Through the unit quaternion (w, v) = (cos θ/2, sin θ/2 · a) of R, with w >= 0:
+    θ = 2 atan2(|v|, w) and φ = θ v / |v|. atan2 of the two halves keeps full precision over
+    the whole range: for tiny angles (where arccos of the trace loses half the digits) and at
+    θ = π (where sin θ in R - Rᵀ vanishes). ``checked=False`` skips the rotation check, for a
+    solver's inner loop whose matrices come from MuJoCo.
+    """
+    if checked:
+        R = check_rotation(R)
+    quat = np.empty(4)
+    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(R, dtype=float).ravel())
+    if quat[0] < 0:
+        quat = -quat
+    s = math.sqrt(quat[1] ** 2 + quat[2] ** 2 + quat[3] ** 2)
+    if s < 1e-15:
+        return 2.0 * quat[1:]  # θ / sin(θ/2) -> 2
+    return quat[1:] * (2.0 * math.atan2(s, quat[0]) / s)
+
+
+def rotation_difference(R_to, R_from) -> np.ndarray:
+    """The world-frame rotation vector (rad) that turns orientation ``R_from`` into ``R_to``.
+
+    R_to = exp([φ]×) R_from, so φ = log(R_to R_fromᵀ). Divided by a time step it is the
+    average angular velocity in the world frame, the quantity MuJoCo's ``jacr`` columns give.
+    """
+    return so3_log(check_rotation(R_to, "R_to") @ check_rotation(R_from, "R_from").T, checked=False)
 
 
 def mat_to_axis_angle(R) -> tuple[np.ndarray, float]:
     """The unit axis and the angle θ in [0, π] rad with ``rot_axis(axis, θ) == R``.
 
     For θ = 0 every axis works; +Z is returned. ``axis * θ`` is the rotation vector, three
-    numbers for an orientation.
+    numbers for an orientation (:func:`so3_log`).
     """
-    q = mat_to_quat(R)  # w >= 0, so θ = 2 atan2(|v|, w) lies in [0, π]
-    s = float(np.linalg.norm(q[1:]))
-    angle = 2.0 * np.arctan2(s, q[0])
-    axis = q[1:] / s if s > 1e-15 else np.array([0.0, 0.0, 1.0])
-    return axis, float(angle)
+    phi = so3_log(R)
+    angle = float(np.linalg.norm(phi))
+    axis = phi / angle if angle > 1e-15 else np.array([0.0, 0.0, 1.0])
+    return axis, angle
+
+
+def wrap_angle(theta):
+    """``theta`` (rad, a number or an array) moved by whole turns into [-π, π)."""
+    wrapped = (np.asarray(theta, dtype=float) + math.pi) % (2.0 * math.pi) - math.pi
+    return float(wrapped) if wrapped.ndim == 0 else wrapped
+
+
+def angle_difference(q_a, q_b) -> np.ndarray:
+    """q_a - q_b per joint, wrapped into [-π, π): how far apart two angle vectors are modulo 2π."""
+    return wrap_angle(np.asarray(q_a, float) - np.asarray(q_b, float))
 
 
 # --- transforms -----------------------------------------------------------------------------

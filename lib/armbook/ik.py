@@ -83,7 +83,7 @@ from collections.abc import Callable  # noqa: E402
 
 import mujoco  # noqa: E402
 
-from armbook.frames import check_rotation, check_transform  # noqa: E402
+from armbook.frames import check_rotation, check_transform, so3_log  # noqa: E402
 from armbook.jacobian import site_jacobian  # noqa: E402
 from armbook.joints import Joint, check_q, get_q, joint_by_id, scalar_joints  # noqa: E402
 from armbook.models import site_id  # noqa: E402
@@ -92,18 +92,6 @@ from armbook.singularity import dls_step, dls_step_unchecked  # noqa: E402,F401 
 MODES = ("position", "pose")
 #: "Progress" for the stall test: the error shrank by at least this fraction within the window.
 STALL_PROGRESS = 0.01
-
-
-def _rotation_vector(R: np.ndarray) -> np.ndarray:
-    """axis * angle (rad, angle in [0, π]) of a rotation matrix, via its unit quaternion."""
-    quat = np.empty(4)
-    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(R).ravel())
-    if quat[0] < 0:
-        quat = -quat
-    s = math.sqrt(quat[1] ** 2 + quat[2] ** 2 + quat[3] ** 2)
-    if s < 1e-15:
-        return 2.0 * quat[1:]
-    return quat[1:] * (2.0 * math.atan2(s, quat[0]) / s)
 
 
 def orientation_error(R_target, R_current) -> np.ndarray:
@@ -116,7 +104,7 @@ def orientation_error(R_target, R_current) -> np.ndarray:
     """
     R_target = check_rotation(R_target, "R_target")
     R_current = check_rotation(R_current, "R_current")
-    return _rotation_vector(R_target @ R_current.T)
+    return so3_log(R_target @ R_current.T, checked=False)
 
 
 @dataclass
@@ -305,7 +293,7 @@ class IKSolver:
             hist.append(err_pos)
             err_rot = 0.0
             if pose:
-                e_rot = _rotation_vector(R_target @ data.site_xmat[sid].reshape(3, 3).T)
+                e_rot = so3_log(R_target @ data.site_xmat[sid].reshape(3, 3).T, checked=False)
                 err_rot = float(np.linalg.norm(e_rot))
                 hist_rot.append(err_rot)
                 e = np.concatenate([e, e_rot])

@@ -50,7 +50,7 @@ import numpy as np
 
 from armbook._checks import finite_vector
 from armbook.fk import KinematicChain
-from armbook.frames import check_transform, make_transform, rot_x, rot_y, rot_z
+from armbook.frames import angle_difference, check_transform, make_transform, rot_x, rot_y, rot_z, wrap_angle
 from armbook.models import body_id
 
 #: |sin q5| below this is the wrist singularity (J4 and J6 axes aligned).
@@ -64,17 +64,6 @@ LIMIT_SLACK = 1e-12
 
 _EXPECTED_AXES = ("z", "y", "y", "x", "y", "x")
 _UNIT = {"x": np.array([1.0, 0.0, 0.0]), "y": np.array([0.0, 1.0, 0.0]), "z": np.array([0.0, 0.0, 1.0])}
-
-
-def wrap_angle(theta: float) -> float:
-    """``theta`` moved by a multiple of 2π into [-π, π) (rad)."""
-    return (theta + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def angle_difference(q_a, q_b) -> np.ndarray:
-    """q_a - q_b per joint, wrapped into [-π, π): how far apart two angle vectors are modulo 2π."""
-    d = np.asarray(q_a, float) - np.asarray(q_b, float)
-    return (d + np.pi) % (2.0 * np.pi) - np.pi
 
 
 @dataclass(frozen=True)
@@ -103,7 +92,7 @@ class JointSpace:
         tried. A joint whose range no alias reaches keeps its [-π, π) value (and breaks the limit).
         ``q`` may be one vector (n,) or a stack (N, n).
         """
-        v = (np.asarray(q, float) + np.pi) % (2 * np.pi) - np.pi  # (n,) or (N, n)
+        v = wrap_angle(np.asarray(q, float))  # (n,) or (N, n)
         cands = v[..., None] + 2 * np.pi * np.array([0.0, 1.0, -1.0, 2.0, -2.0])
         ok = (cands >= self.lower[:, None] - LIMIT_SLACK) & (cands <= self.upper[:, None] + LIMIT_SLACK)
         chosen = np.take_along_axis(cands, np.argmax(ok, axis=-1)[..., None], axis=-1)[..., 0]

@@ -10,7 +10,7 @@ This module has four parts:
 
 * the Jacobian from MuJoCo (:func:`site_jacobian`), with columns picked by dof address;
 * finite differences (:func:`numeric_jacobian`, :func:`numeric_pose_jacobian`), including the
-  orientation part through the rotation log map (:func:`so3_log`);
+  orientation part through the rotation log map (:func:`armbook.frames.so3_log`);
 * what a Jacobian says about the arm: singular values, the manipulability ellipse and
   Yoshikawa's measure (:func:`manipulability`, :func:`ellipse_outline`, :func:`planar_rows`);
 * the chapter's measurements and the self-check of exercise 3 (:func:`check_exercise_3`).
@@ -28,6 +28,7 @@ import numpy as np
 
 from armbook._checks import finite_vector
 from armbook.exercises import Feedback
+from armbook.frames import rotation_difference
 from armbook.joints import Joint, scalar_joints, set_q
 from armbook.models import UnknownNameError, load, model_path, site_id
 
@@ -142,49 +143,6 @@ def numeric_jacobian(f: Callable[[np.ndarray], np.ndarray], q, eps: float = 1e-6
         else:
             J[:, k] = (np.asarray(f(q + step), float).ravel() - np.asarray(f(q - step), float).ravel()) / (2 * eps)
     return J
-
-
-def skew(w) -> np.ndarray:
-    """The cross-product matrix [w]×, so that [w]× v = w × v."""
-    x, y, z = finite_vector("w", w, 3)
-    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-
-
-def so3_log(R) -> np.ndarray:
-    """The rotation vector φ = θ a (rad) with R = exp([φ]×): the log map of SO(3).
-
-    With w = vee((R - Rᵀ)/2) = sin θ · a and cos θ = (tr R - 1)/2, the angle is
-    θ = atan2(|w|, cos θ), which stays accurate for tiny angles (where arccos of the trace
-    would lose half the digits), and φ = (θ / sin θ) w. Near θ = π, where sin θ → 0, the axis
-    comes from the symmetric part (R + I)/2 = a aᵀ instead.
-    """
-    R = np.asarray(R, dtype=float)
-    if R.shape != (3, 3) or not np.all(np.isfinite(R)):
-        raise ValueError(f"R must be a finite 3x3 rotation matrix, got shape {R.shape}")
-    w = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    s = float(np.linalg.norm(w))
-    c = 0.5 * (float(np.trace(R)) - 1.0)
-    theta = math.atan2(s, c)
-    if theta < 1e-4:
-        return w * (1.0 + theta * theta / 6.0)  # θ / sin θ = 1 + θ²/6 + O(θ⁴)
-    if theta < math.pi - 1e-4:
-        return w * (theta / s)
-    B = 0.5 * (0.5 * (R + R.T) + np.eye(3))  # = (1 + cos θ)/2 I + (1 - cos θ)/2 a aᵀ ≈ a aᵀ
-    k = int(np.argmax(np.diag(B)))
-    a = B[:, k] / math.sqrt(max(B[k, k], 1e-300))
-    a /= np.linalg.norm(a)
-    if a @ w < 0:
-        a = -a
-    return theta * a
-
-
-def rotation_difference(R_to, R_from) -> np.ndarray:
-    """The world-frame rotation vector (rad) that turns orientation ``R_from`` into ``R_to``.
-
-    R_to = exp([φ]×) R_from, so φ = log(R_to R_fromᵀ). Divided by a time step it is the
-    average angular velocity in the world frame, the quantity MuJoCo's ``jacr`` columns give.
-    """
-    return so3_log(np.asarray(R_to, float) @ np.asarray(R_from, float).T)
 
 
 def numeric_pose_jacobian(fk: Callable[[np.ndarray], np.ndarray], q, eps: float = 1e-6,

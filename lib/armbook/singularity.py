@@ -39,6 +39,7 @@ import mujoco
 import numpy as np
 
 from armbook.exercises import Feedback
+from armbook.frames import skew, wrap_angle
 from armbook.jacobian import site_jacobian
 from armbook.joints import Joint, check_q, scalar_joints, set_q
 from armbook.models import joint_id, load
@@ -414,8 +415,7 @@ def shift_reference(J6, r) -> np.ndarray:
     if J6.shape[0] != 6:
         raise ValueError(f"J6 must have 6 rows [J_pos; J_rot], got shape {J6.shape}")
     r = _step(r, 3, "r")
-    skew = np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
-    return np.vstack([J6[:3] - skew @ J6[3:], J6[3:]])
+    return np.vstack([J6[:3] - skew(r) @ J6[3:], J6[3:]])
 
 
 @dataclass(frozen=True)
@@ -436,12 +436,12 @@ class ArmPlaneGeometry:
     @property
     def j3_outstretched(self) -> float:
         """J3 (rad) that puts the forearm in line with the upper arm, pointing away from it."""
-        return _wrap(self.upper_angle - self.fore_angle)
+        return wrap_angle(self.upper_angle - self.fore_angle)
 
     @property
     def j3_folded(self) -> float:
         """J3 (rad) that folds the forearm back along the upper arm."""
-        return _wrap(self.upper_angle - self.fore_angle + math.pi)
+        return wrap_angle(self.upper_angle - self.fore_angle + math.pi)
 
     def wrist_centre_xz(self, j2: float, j3: float) -> np.ndarray:
         """Wrist centre (x, z) relative to the J2 axis at J1 = 0 (m)."""
@@ -459,11 +459,7 @@ class ArmPlaneGeometry:
         if abs(s) > 1:
             raise ValueError(f"for J2 = {j2} rad the forearm cannot bring the wrist centre to the J1 axis")
         b = math.asin(s) if branch == 0 else math.pi - math.asin(s)
-        return _wrap(b - self.fore_angle - j2)
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi
+        return wrap_angle(b - self.fore_angle - j2)
 
 
 def arm_plane_geometry(model: mujoco.MjModel) -> ArmPlaneGeometry:

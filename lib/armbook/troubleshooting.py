@@ -27,6 +27,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from armbook._checks import finite_vector
+from armbook.frames import angle_difference
 from armbook.ik import path_joints
 from armbook.jacobian import site_jacobian
 from armbook.models import joint_id, site_id
@@ -176,7 +177,7 @@ def distinct_configurations(Q, tol: float = 1e-3) -> list[np.ndarray]:
         raise ValueError(f"tol must be a finite number > 0, got {tol}")
     kept: list[np.ndarray] = []
     for q in Q:
-        if not any(np.abs((q - k + np.pi) % (2 * np.pi) - np.pi).max() < tol for k in kept):
+        if not any(np.abs(angle_difference(q, k)).max() < tol for k in kept):
             kept.append(q.copy())
     return kept
 

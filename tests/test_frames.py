@@ -431,3 +431,10 @@ def test_skew_is_the_cross_product_and_wrap_angle_lands_in_minus_pi_to_pi():
     assert np.all((wrapped >= -math.pi) & (wrapped < math.pi))
     assert np.allclose(np.cos(wrapped), np.cos(q)) and np.allclose(np.sin(wrapped), np.sin(q))
     assert np.allclose(angle_difference([0.1, 3.0], [6.2, -3.0]), [0.1 - 6.2 + 2 * math.pi, 6.0 - 2 * math.pi])
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), 1 + 2j, np.complex128(0.5), "0.3", None])
+def test_rotations_refuse_angles_that_are_not_finite_real_numbers(bad):
+    for make in (rot_x, rot_y, rot_z, lambda t: rot_axis([0, 0, 1], t)):
+        with pytest.raises((ValueError, TypeError), match="theta"):
+            make(bad)

@@ -82,3 +82,14 @@ def test_set_hinges_deg_by_name(arm):
         set_hinges_deg(model, data, joints, {"j9": 1.0})
     with pytest.raises(JointRangeError, match="j2"):
         set_hinges_deg(model, data, joints, {"j2": 120.0})
+
+
+def test_a_joint_named_twice_is_refused():
+    """Two values for one joint once gave a false IK success (the tool 6.6 cm off the target)."""
+    from armbook.ik import IKSolver
+
+    model, _ = load("arm6")
+    with pytest.raises(ValueError, match="'j1' more than once"):
+        scalar_joints(model, ["j1", "j1", "j2", "j3", "j4", "j5"])
+    with pytest.raises(ValueError, match="'j1' more than once"):
+        IKSolver(model, joints=["j1", "j1", "j2", "j3", "j4", "j5"])

@@ -17,6 +17,7 @@ anywhere at run time, and :func:`change_frame` carries a point from one frame to
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -99,20 +100,35 @@ def _build(R: np.ndarray, p: np.ndarray) -> np.ndarray:
 # --- rotations ------------------------------------------------------------------------------
 
 
+def _angle(theta, name: str = "theta") -> float:
+    """``theta`` as a finite real number (rad), or a clear error naming it."""
+    if isinstance(theta, np.ndarray) and theta.ndim == 0:
+        theta = theta[()]
+    if isinstance(theta, bool) or not isinstance(theta, numbers.Real):  # no str, None, complex
+        raise TypeError(f"{name} must be a real number of radians, got {theta!r}")
+    value = float(theta)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    return value
+
+
 def rot_x(theta: float) -> np.ndarray:
     """Rotation by ``theta`` rad about +X: R = [[1,0,0],[0,c,-s],[0,s,c]]."""
+    theta = _angle(theta)
     c, s = np.cos(theta), np.sin(theta)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
 def rot_y(theta: float) -> np.ndarray:
     """Rotation by ``theta`` rad about +Y: R = [[c,0,s],[0,1,0],[-s,0,c]]."""
+    theta = _angle(theta)
     c, s = np.cos(theta), np.sin(theta)
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
 def rot_z(theta: float) -> np.ndarray:
     """Rotation by ``theta`` rad about +Z: R = [[c,-s,0],[s,c,0],[0,0,1]]."""
+    theta = _angle(theta)
     c, s = np.cos(theta), np.sin(theta)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
@@ -127,6 +143,7 @@ def rot_axis(axis, theta: float) -> np.ndarray:
     """Rotation by ``theta`` rad about the unit vector ``axis``: the exponential map of SO(3),
     R = exp([θ a]×) = I + sin(θ) K + (1 - cos(θ)) K² with K = [a]× (Rodrigues)."""
     a = finite_vector("axis", axis, 3)
+    theta = _angle(theta)
     n = np.linalg.norm(a)
     if n < 1e-12:
         raise ValueError("axis must be a non-zero vector")

@@ -62,6 +62,11 @@ def scalar_joints(model: mujoco.MjModel, joint_names: list[str] | None = None) -
     else:
         if isinstance(joint_names, str):
             raise TypeError("joint_names must be a list of names, not a single string")
+        joint_names = list(joint_names)
+        repeated = sorted({n for n in joint_names if joint_names.count(n) > 1})
+        if repeated:  # two values for one joint: the last would silently win
+            raise ValueError(f"joint_names names {', '.join(map(repr, repeated))} more than once; "
+                             "each joint may appear once")
         ids = [joint_id(model, n) for n in joint_names]
     return [joint_by_id(model, i) for i in ids]
 

@@ -470,7 +470,8 @@ class SliderRow:
 def _values(control, n: int, rng: np.random.Generator) -> np.ndarray:
     """n seeded values across a control's range (log-uniform for a log slider)."""
     lo, hi = float(control.min), float(control.max)
-    if type(control).__name__ == "LogSliderControl":
+    if type(control).__name__ == "FloatLogSlider":  # its min and max are exponents of its base
+        lo, hi = control.base ** lo, control.base ** hi
         return np.exp(rng.uniform(math.log(lo), math.log(hi), n))
     step = getattr(control, "step", None)
     values = rng.uniform(lo, hi, n)

@@ -10,12 +10,33 @@ percentiles (robust against the odd slow call on a shared machine). Nothing asse
 
 from __future__ import annotations
 
+import argparse
+import platform
 import statistics
 import time
 from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 import numpy as np
+
+
+def machine_line() -> str:
+    """One line: CPU architecture, OS, the GL backend armbook chose and the MuJoCo version."""
+    import armbook  # chooses MUJOCO_GL before mujoco is imported
+    import mujoco
+
+    return (f"machine: {platform.machine()}, {platform.system()}, MUJOCO_GL={armbook.GL_BACKEND}, "
+            f"mujoco {mujoco.__version__}")
+
+
+def parse_n(doc: str, default: int, help: str) -> int:
+    """The script's one option, ``--n`` (at least 1), with ``doc``'s first line as the description."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--n", type=int, default=default, help=help)
+    n = parser.parse_args().n
+    if n < 1:
+        parser.error("--n must be at least 1")
+    return n
 
 
 def median(values: Sequence[float]) -> float:
@@ -81,6 +102,16 @@ def cycle_slider_times_ms(sliders: Sequence, n: int, seed: int = 0, warmup: int 
         s.value = value
         times.append(1e3 * (time.perf_counter() - t0))
     return times
+
+
+def demo_slider_times_ms(build: Callable[[], Any], n: int, seed: int = 0) -> list[float]:
+    """Wall times (ms) of ``n`` moves of the controls of the demo ``build()`` returns, picked in
+    turn (see :func:`cycle_slider_times_ms`, 5 warm-up moves first); closes the demo's view."""
+    demo = build()
+    try:
+        return cycle_slider_times_ms(list(demo.controls.values()), n, seed)
+    finally:
+        demo.view.close()
 
 
 # --- forward kinematics -----------------------------------------------------------------------

@@ -4,16 +4,16 @@
 
 Targets: n reachable poses of arm6, made by FK of random in-limit configurations (fixed
 seed). The iterative solver starts every solve from the same fixed configuration (all
-joints at 0) with its default settings (λ = 0.02, α = 0.5, max_step = 0.5 rad,
-tol = 0.1 mm, 1 mrad); the
-analytic solver returns all (up to 8) solutions of a pose, each verified by FK. For each
-the script prints the success rate and the median and 95th-percentile time per solve.
-Both solvers are built once; the times are per solve, not per set-up.
+joints at 0) with its default settings (printed); the analytic solver's time is per call of
+solve, which returns all solutions of a pose. For each the script prints the success rate
+and the median and 95th-percentile time per solve. Both solvers are built once; the times
+are per solve, not per set-up.
 """
 
 from __future__ import annotations
 
 import argparse
+import inspect
 import time
 
 import armbook  # noqa: F401  (chooses MUJOCO_GL before mujoco is imported)
@@ -22,7 +22,7 @@ import numpy as np
 from _timing import median_p95
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver
-from armbook.frames import angle_difference
+from armbook.so3 import angle_difference
 from armbook.ik_analytic import SphericalWristIK
 from armbook.models import load
 
@@ -50,8 +50,10 @@ def main() -> None:
     iterative.solve(targets[0][:3, 3], q0=q_start)  # warm-up (scratch data, caches)
     analytic.solve(targets[0])
 
+    defaults = ", ".join(f"{p.name}={p.default!r}" for p in inspect.signature(IKSolver.solve).parameters.values()
+                         if p.default is not inspect.Parameter.empty and p.name not in ("data", "q0", "mode"))
     print(f"{args.n:,} reachable poses of arm6 (FK of random in-limit q, seed {args.seed}); "
-          "iterative solves start from q = 0")
+          f"iterative solves start from q = 0, settings at their defaults ({defaults})")
     for mode in ("position", "pose"):
         seconds, ok, iters = [], 0, []
         for T in targets:

@@ -16,16 +16,13 @@ shared and noisy).
 
 from __future__ import annotations
 
-import argparse
-import platform
 import statistics
 import time
 
 import armbook  # noqa: F401  (chooses MUJOCO_GL before mujoco is imported)
-import mujoco
 import numpy as np
 
-from _timing import cycle_slider_times_ms
+from _timing import demo_slider_times_ms, machine_line, parse_n
 from armbook.fk import KinematicChain
 from armbook.jacobian import site_jacobian
 from armbook.joints import set_q
@@ -76,33 +73,21 @@ def jacobian_step_times_ms(model_name: str, site: str, n: int, seed: int = 0) ->
     return times
 
 
-def slider_update_times_ms(build, n: int, seed: int = 0) -> list[float]:
-    """Wall times (ms) of ``n`` slider moves of a demo built by ``build()``, after 5 warm-up moves."""
-    demo = build()
-    times = cycle_slider_times_ms(list(demo.controls.values()), n, seed)
-    demo.view.close()
-    return times
-
-
 def main() -> None:
     from armbook.demos.jacobian import arm6_jacobian_demo, planar_jacobian_demo
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=2000, help="Jacobian+DLS calls per arm (slider moves: n/10, at least 3)")
-    args = parser.parse_args()
-    if args.n < 1:
-        parser.error("--n must be at least 1")
-    n_slider = max(3, args.n // 10)
+    n = parse_n(__doc__, 2000, "Jacobian+DLS calls per arm (slider moves: n/10, at least 3)")
+    n_slider = max(3, n // 10)
     source = "armbook.singularity.dls_step" if _book_dls_step is not None else "local_dls_step (armbook.singularity absent)"
-    print(f"machine: {platform.machine()}, {platform.system()}, MUJOCO_GL={armbook.GL_BACKEND}, mujoco {mujoco.__version__}")
+    print(machine_line())
     print(f"DLS step from {source}, damping {DAMPING} m")
     step = {}
     for name, site in (("planar_3link", "tip"), ("arm6", "end_effector")):
-        step[name] = statistics.median(jacobian_step_times_ms(name, site, args.n))
-        print(f"{name:<13} Jacobian + one DLS step: median {step[name] * 1e3:8.1f} us over {args.n} calls")
+        step[name] = statistics.median(jacobian_step_times_ms(name, site, n))
+        print(f"{name:<13} Jacobian + one DLS step: median {step[name] * 1e3:8.1f} us over {n} calls")
     print(f"ratio arm6 / planar_3link: {step['arm6'] / step['planar_3link']:.2f}x")
     for name, build in (("planar_3link", planar_jacobian_demo), ("arm6", arm6_jacobian_demo)):
-        slider = statistics.median(slider_update_times_ms(build, n_slider))
+        slider = statistics.median(demo_slider_times_ms(build, n_slider))
         print(f"{name:<13} demo slider update: median {slider:6.2f} ms over {n_slider} moves; "
               f"ratio slider / (Jacobian + DLS) {slider / step[name]:.0f}x")
 

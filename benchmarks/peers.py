@@ -13,7 +13,7 @@ The peers, all optional (``pip install -e ".[bench]"``):
   checked against ``mj_kinematics`` when it is built. ikpy minimises the residual with SciPy's
   bounded least squares (joint limits as bounds) and returns no success flag.
 * dm_control: ``dm_control.utils.inverse_kinematics.qpos_from_site_pose`` on a
-  ``dm_control.mujoco.Physics`` loaded from the same XML file. It ignores joint limits.
+  ``dm_control.mujoco.Physics`` loaded from the same XML file. It takes no joint limits.
 * mink: a :class:`mink.Configuration`, a :class:`mink.FrameTask` on the site, a
   :class:`mink.ConfigurationLimit`, and ``mink.solve_ik`` (QP solver daqp) iterated with a
   fixed ``dt`` until the task error is below the tolerances or the iteration cap.
@@ -132,8 +132,8 @@ class IkpyPeer:
         self.max_iter = max_iter
         self.settings = (f"ikpy {version('ikpy')}: `Chain.inverse_kinematics_frame` (SciPy `least_squares`, "
                          f"method trf, joint ranges as bounds, finite-difference Jacobian), start q0, "
-                         f"`optimizer_budget={max_iter}` (function evaluations, the Jacobian's not counted, "
-                         "so about one per iteration), `tol` left at SciPy's default (ftol = xtol = 1e-8: ikpy "
+                         f"`optimizer_budget={max_iter}` (SciPy's `max_nfev`: function evaluations, the "
+                         "Jacobian's not counted), `tol` left at SciPy's default (ftol = xtol = 1e-8: ikpy "
                          "has no absolute position or angle tolerance); pose mode `orientation_mode=\"all\"` "
                          "(residual: position error and the 9 rotation-matrix entries). ikpy returns no "
                          "success flag.")
@@ -204,8 +204,8 @@ class DmControlPeer:
                          f"rot_weight={self.rot_weight:g}, max_steps={max_iter}, inplace=True)`, other settings "
                          "at their defaults (regularisation 3e-2 while err_norm > 0.1, max_update_norm 2, "
                          "progress_thresh 20); qpos reset to q0 before each solve. err_norm < tol with this "
-                         "rot_weight implies position error < tol and angle error < tol_rot. dm_control does not "
-                         "enforce joint limits.")
+                         "rot_weight implies position error < tol and angle error < tol_rot. `qpos_from_site_pose` "
+                         "takes no joint limits.")
 
     def solve(self, T: np.ndarray, mode: str) -> Answer:
         self.physics.data.qpos[:] = self.qpos0

@@ -17,20 +17,18 @@ Nothing is asserted about absolute times (the machines are shared and noisy).
 from __future__ import annotations
 
 import argparse
-import platform
 import statistics
 import time
 import timeit
 
 import armbook  # noqa: F401  (chooses MUJOCO_GL before mujoco is imported)
-import mujoco
 import numpy as np
 
-from _timing import median, set_times_ms
+from _timing import machine_line, median, set_times_ms
 from armbook.jacobian import site_jacobian
-from armbook.joints import scalar_joints, set_q
+from armbook.joints import path_joints, scalar_joints, set_q
 from armbook.models import load
-from armbook.singularity import ARM6_JOINTS, dls_step, twist_jacobian
+from armbook.singularity import dls_step, twist_jacobian
 
 SVD_SIZES = ((2, 3), (3, 3), (3, 6), (6, 6))
 
@@ -39,7 +37,7 @@ def step_us(model_name: str, n: int, seed: int = 0) -> float:
     """Median µs of (set q, Jacobian, DLS step) over n random in-range configurations."""
     model, data = load(model_name)
     if model_name == "arm6":
-        joints = scalar_joints(model, list(ARM6_JOINTS))
+        joints = path_joints(model, "end_effector")
         jac = lambda: twist_jacobian(model, data)  # noqa: E731
         dx = np.array([0.0, 0.0, 0.01, 0.0, 0.0, 0.0])
     else:
@@ -83,8 +81,7 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=300, help="configurations / slider moves per measurement")
     args = parser.parse_args()
     n = max(args.n, 3)
-    print(f"machine: {platform.machine()}, {platform.system()}, MUJOCO_GL={armbook.GL_BACKEND}, "
-          f"mujoco {mujoco.__version__}, numpy {np.__version__}")
+    print(f"{machine_line()}, numpy {np.__version__}")
 
     print(f"\n1. set q + site Jacobian + DLS step (λ = 0.02), median of {n}:")
     for name, size in (("planar_3link", "3x3"), ("arm6", "6x6")):
@@ -102,7 +99,7 @@ def main() -> None:
     arm.view.close()
     print(f"\n2. demo slider updates (render 320x240 + JPEG, plot redraw + PNG), median of {n}:")
     print(f"   sweep demo, ε slider:    {eps_ms:7.1f} ms per move")
-    print(f"   sweep demo, λ slider:    {lam_ms:7.1f} ms per move (also recomputes 200 DLS steps)")
+    print(f"   sweep demo, λ slider:    {lam_ms:7.1f} ms per move")
     print(f"   arm6 wrist demo slider:  {arm_ms:7.1f} ms per move")
 
     number, repeat = max(n, 50), 15

@@ -13,17 +13,17 @@ a 4096 shadow map, shadow-casting lights, and the renderer's shadow and reflecti
 
 from __future__ import annotations
 
-import argparse
-import platform
 import statistics
 
 import armbook  # noqa: F401  (chooses MUJOCO_GL before mujoco is imported)
 import mujoco
 
-from _timing import cycle_slider_times_ms
+from _timing import cycle_slider_times_ms, machine_line, parse_n
 from armbook.models import load
 from armbook.sliders import JointSliders
 from armbook.view import MujocoView
+
+TARGET_MS = 15.0
 
 
 def with_default_visuals(model: mujoco.MjModel) -> mujoco.MjModel:
@@ -50,17 +50,18 @@ def median_slider_update_ms(model_name: str, camera: str, cpu_friendly: bool, n:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=200, help="slider moves per variant")
-    args = parser.parse_args()
-    print(f"machine: {platform.machine()}, {platform.system()}, MUJOCO_GL={armbook.GL_BACKEND}, mujoco {mujoco.__version__}")
-    print(f"median of {args.n} slider updates (set qpos, kinematics, render 320x240, JPEG encode):")
+    n = parse_n(__doc__, 200, "slider moves per variant")
+    print(machine_line())
+    print(f"median of {n} slider updates (set qpos, kinematics, render 320x240, JPEG encode):")
     print(f"{'model':<14}{'cpu-friendly':>14}{'mujoco defaults':>18}{'ratio':>9}")
+    over = []
     for model_name, camera in available_views():
-        fast = median_slider_update_ms(model_name, camera, True, args.n)
-        slow = median_slider_update_ms(model_name, camera, False, args.n)
+        fast = median_slider_update_ms(model_name, camera, True, n)
+        slow = median_slider_update_ms(model_name, camera, False, n)
         print(f"{model_name:<14}{fast:>11.2f} ms{slow:>15.2f} ms{slow / fast:>8.1f}x")
-    print("target: cpu-friendly median <= 15 ms")
+        if fast > TARGET_MS:
+            over.append(model_name)
+    print(f"target: cpu-friendly median <= {TARGET_MS:.0f} ms: " + (f"NOT met ({', '.join(over)})" if over else "met"))
 
 
 def available_views() -> list[tuple[str, str]]:

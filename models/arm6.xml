@@ -198,6 +198,19 @@
     <exclude body1="finger_left" body2="finger_right"/>
   </contact>
 
+  <keyframe>
+    <!-- Named poses the chapters start from: q of j1..j6 (rad), then the fingers (m) and the
+         block's free joint (position m, quaternion w x y z); ctrl holds the servos there. -->
+    <!-- Chapter 1's explorer starts here: shoulder and wrist bent, the tool pointing down and out. -->
+    <key name="home" qpos="0 -0.3490658503988659 0.17453292519943295 0 -0.6981317007977318 0 0 0 -0.35 0 0.02 1.0 0 0 0" ctrl="0 -0.3490658503988659 0.17453292519943295 0 -0.6981317007977318 0 0 0"/>
+    <!-- Chapter 2: hovering near the pick point (-0.18, -0.30, 0.02) m in the base frame. -->
+    <key name="hover" qpos="1.0297442586766545 -0.3490658503988659 -0.17453292519943295 0 -1.0471975511965976 0 0 0 -0.35 0 0.02 1.0 0 0 0" ctrl="1.0297442586766545 -0.3490658503988659 -0.17453292519943295 0 -1.0471975511965976 0 0 0"/>
+    <!-- Chapter 6: elbow bent, clear of every singularity, for the Jacobian's columns. -->
+    <key name="ready" qpos="0 -0.3490658503988659 0.6981317007977318 0 -0.8726646259971648 0 0 0 -0.35 0 0.02 1.0 0 0 0" ctrl="0 -0.3490658503988659 0.6981317007977318 0 -0.8726646259971648 0 0 0"/>
+    <!-- Chapter 8: where the iterative solver's demos start. -->
+    <key name="ik_start" qpos="0 -0.3 -0.2 0 -1.07 0 0 0 -0.35 0 0.02 1.0 0 0 0" ctrl="0 -0.3 -0.2 0 -1.07 0 0 0"/>
+  </keyframe>
+
   <actuator>
     <!-- Joint position servos; the control ranges equal the joint ranges. -->
     <position name="j1" joint="j1" ctrlrange="-2.96706 2.96706"/>

@@ -80,4 +80,11 @@
       </body>
     </body>
   </worldbody>
+  <keyframe>
+    <!-- Named poses the chapters use: q of j1, j2, j3 (rad). -->
+    <!-- Chapters 6 and 7: a bent pose away from every singularity. -->
+    <key name="bent" qpos="0.4 -0.6 0.3"/>
+    <!-- Chapter 9: folded back, where the self-motion has room in both directions. -->
+    <key name="folded" qpos="0.2 -1.4 1.9"/>
+  </keyframe>
 </mujoco>

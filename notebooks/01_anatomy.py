@@ -44,22 +44,13 @@ import numpy as np
 
 import armbook  # noqa: F401  (first: it picks MuJoCo's OpenGL backend before mujoco is imported)
 import mujoco
-from armbook.anatomy import (
-    axis_angle_deg,
-    end_effector_dof,
-    format_body_table,
-    format_body_tree,
-    format_dof_table,
-    format_joint_table,
-    qpos_slice,
-    qvel_slice,
-    sample_q,
-    wrist_centre,
-)
-from armbook.joints import scalar_joints, set_q
-from armbook.models import joint_id, load, site_id
+# Built on armbook.anatomy (this chapter's concept module)
+from armbook.anatomy import (axis_angle_deg, end_effector_dof, format_body_table, format_body_tree,
+                             format_dof_table, format_joint_table, qpos_slice, qvel_slice, wrist_axes_centre)
+from armbook.joints import path_joints, sample_q, scalar_joints, set_q
+from armbook.models import joint_id, load, load_model, site_id
 
-ARM_JOINTS = ["j1", "j2", "j3", "j4", "j5", "j6"]
+ARM_JOINTS = [j.name for j in path_joints(load_model("arm6"), "end_effector")]  # j1..j6: the chain to the tool
 
 # %% [markdown]
 # ## A serial chain of links and joints
@@ -230,7 +221,7 @@ explorer
 #
 # The claim is about lines in space, so test it as one. At any configuration MuJoCo reports each
 # hinge's axis in the world as an anchor point (`data.xanchor`) and a direction
-# (`data.xaxis`). `wrist_centre` finds the point with the smallest summed squared distance to
+# (`data.xaxis`). `wrist_axes_centre` finds the point with the smallest summed squared distance to
 # the three lines (a 3×3 least-squares system) and how far each line passes from it. Five
 # seeded random configurations inside the joint limits:
 
@@ -238,10 +229,10 @@ explorer
 arm_joints = scalar_joints(arm, ARM_JOINTS)
 j3 = joint_id(arm, "j3")
 rng = np.random.default_rng(1)
-for q in sample_q(arm_joints, rng, 5):
+for q in sample_q(arm_joints, 5, rng):
     set_q(arm, arm_data, arm_joints, q)
     mujoco.mj_kinematics(arm, arm_data)
-    centre, distances = wrist_centre(arm, arm_data)
+    centre, distances = wrist_axes_centre(arm, arm_data)
     print("q =", " ".join(f"{v:6.1f}" for v in np.degrees(q)), "deg")
     print(f"   closest point {centre.round(4)} m, worst axis distance {distances.max():.1e} m, "
           f"distance to the J3 anchor {np.linalg.norm(centre - arm_data.xanchor[j3]):.4f} m")
@@ -251,10 +242,10 @@ for q in sample_q(arm_joints, rng, 5):
 
 # %%
 worst, to_j3 = 0.0, []
-for q in sample_q(arm_joints, rng, 2000):
+for q in sample_q(arm_joints, 2000, rng):
     set_q(arm, arm_data, arm_joints, q)
     mujoco.mj_kinematics(arm, arm_data)
-    centre, distances = wrist_centre(arm, arm_data)
+    centre, distances = wrist_axes_centre(arm, arm_data)
     worst = max(worst, distances.max())
     to_j3.append(np.linalg.norm(centre - arm_data.xanchor[j3]))
 print(f"2000 configurations: worst distance of a wrist axis from the common point {worst:.1e} m")
@@ -276,15 +267,15 @@ print(f"distance from that point to the J3 anchor: {min(to_j3):.6f} .. {max(to_j
 
 # %%
 tcp = site_id(arm, "end_effector")
-q_fixed = sample_q(arm_joints, rng, 1)[0]
+q_fixed = sample_q(arm_joints, 1, rng)[0]
 for label, free in [("J4-J6 random, J1-J3 fixed", slice(3, 6)), ("J1-J3 random, J4-J6 fixed", slice(0, 3))]:
     centres, tool_dirs, radii = [], [], []
-    for q_random in sample_q(arm_joints, rng, 300):
+    for q_random in sample_q(arm_joints, 300, rng):
         q = q_fixed.copy()
         q[free] = q_random[free]
         set_q(arm, arm_data, arm_joints, q)
         mujoco.mj_kinematics(arm, arm_data)
-        centres.append(wrist_centre(arm, arm_data)[0])
+        centres.append(wrist_axes_centre(arm, arm_data)[0])
         radii.append(np.linalg.norm(arm_data.site_xpos[tcp] - centres[-1]))
         tool_dirs.append(-arm_data.site_xmat[tcp].reshape(3, 3)[:, 0])  # the tool points along -x of the TCP
     spread = np.ptp(np.array(centres), axis=0).max()
@@ -306,12 +297,12 @@ for label, free in [("J4-J6 random, J1-J3 fixed", slice(3, 6)), ("J1-J3 random, 
 # %%
 p_link6_tcp = arm.site_pos[tcp]
 errors = []
-for q in sample_q(arm_joints, rng, 300):
+for q in sample_q(arm_joints, 300, rng):
     set_q(arm, arm_data, arm_joints, q)
     mujoco.mj_kinematics(arm, arm_data)
     R_world_tcp = arm_data.site_xmat[tcp].reshape(3, 3)
     p_centre = arm_data.site_xpos[tcp] - R_world_tcp @ p_link6_tcp
-    errors.append(np.linalg.norm(p_centre - wrist_centre(arm, arm_data)[0]))
+    errors.append(np.linalg.norm(p_centre - wrist_axes_centre(arm, arm_data)[0]))
 print(f"TCP offset in link6: {p_link6_tcp} m; wrist centre from the TCP pose, worst error {max(errors):.1e} m")
 
 # %% [markdown]
@@ -326,7 +317,7 @@ print(f"TCP offset in link6: {p_link6_tcp} m; wrist centre from the TCP pose, wo
 
 # %%
 j4, j6 = joint_id(arm, "j4"), joint_id(arm, "j6")
-q = sample_q(arm_joints, rng, 1)[0]
+q = sample_q(arm_joints, 1, rng)[0]
 for j5_deg in (0.0, 30.0):
     q[4] = np.radians(j5_deg)
     set_q(arm, arm_data, arm_joints, q)
@@ -378,7 +369,7 @@ for name, site, joint_names in [("planar_2link", "tip", None), ("planar_3link", 
                                 ("arm6", "end_effector", ARM_JOINTS)]:
     model, data = load(name)
     joints = scalar_joints(model, joint_names)
-    set_q(model, data, joints, sample_q(joints, rng, 1)[0])
+    set_q(model, data, joints, sample_q(joints, 1, rng)[0])
     print(f"{name:<13} {len(joints)} joints: its TCP can move in "
           f"{end_effector_dof(model, data, site, joint_names)} independent directions (of 6)")
 

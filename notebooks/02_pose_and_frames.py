@@ -38,12 +38,13 @@ import numpy as np
 
 import armbook  # noqa: F401  (first: it picks MuJoCo's OpenGL backend before mujoco is imported)
 import mujoco
-from armbook.demos.frames import HOVER_Q_DEG, PICK_POS_BASE
-from armbook.frames import (MovableBase, body_pose, change_frame, format_matrix, format_vector,
-                            invert_transform, joint_frames, load_with_sites, make_transform,
-                            mat_to_axis_angle, mat_to_quat, normalize_quat, quat_to_mat, rot_axis, rot_y,
-                            site_pose, transform_point, xyz_yaw_transform)
+# Built on armbook.frames, armbook.so3, armbook.base (this chapter's concept modules)
+from armbook.base import MovableBase, load_with_sites
+from armbook.frames import (body_pose, change_frame, format_matrix, format_vector, invert_transform,
+                            joint_frames, make_transform, site_pose, transform_point, xyz_yaw_transform)
 from armbook.models import load, site_id
+from armbook.so3 import mat_to_axis_angle, mat_to_quat, normalize_quat, quat_to_mat, rot_axis, rot_y
+from armbook.studies.ch02_pose_and_frames import HOVER_KEYFRAME, PICK_POS_BASE
 
 # %% [markdown]
 # ## One pose, written four ways
@@ -136,8 +137,8 @@ print("q and -q give the same matrix:", np.allclose(quat_to_mat(quat), quat_to_m
 # %%
 model, data = load("arm6")
 ee = site_id(model, "end_effector")
-q = np.radians(HOVER_Q_DEG)
-data.qpos[:6] = q
+mujoco.mj_resetDataKeyframe(model, data, model.key(HOVER_KEYFRAME).id)  # a named pose stored in the MJCF file
+q = data.qpos[:6].copy()
 mujoco.mj_kinematics(model, data)
 base_i = model.body("base").id
 print("base:  xpos", format_vector(data.xpos[base_i]), " xquat", format_vector(data.xquat[base_i], 4))

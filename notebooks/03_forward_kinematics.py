@@ -46,11 +46,15 @@ import armbook  # noqa: F401  (sets up headless rendering before mujoco is impor
 import mujoco
 import numpy as np
 
+# Built on armbook.fk, armbook.planar, armbook.dh (this chapter's concept modules)
 from armbook.dh import dh_table_from_model, fk_dh_world
-from armbook.exercises_fk import check_exercise_2
-from armbook.fk import KinematicChain, fk_2link, fk_mujoco
-from armbook.frames import make_transform, rot_y, transform_point
+from armbook.exercises.ch03_forward_kinematics import check_exercise_1
+from armbook.fk import KinematicChain, fk_mujoco
+from armbook.frames import make_transform, transform_point
+from armbook.jacobian import site_jacobian
 from armbook.models import body_id, load, site_id
+from armbook.planar import fk_2link
+from armbook.so3 import rot_y
 
 # %% [markdown]
 # ## One configuration, three ways
@@ -289,21 +293,16 @@ print("after mj_forward (the real answer):", p_true.round(4))
 # The second line is the first line again: no error, no warning, just the old answer.
 #
 # **A stale Jacobian.** `mj_jacSite` does not look at `qpos` either; it assembles the Jacobian
-# from quantities stored in `data` by earlier stages. A small helper for the arm's six columns:
+# from quantities stored in `data` by earlier stages. `site_jacobian(..., recompute=False)` is
+# `mj_jacSite` exactly as MuJoCo gives it, with the columns of the arm's six joints:
 
 # %%
-def jac_site(model, data, site):
-    J_pos, J_rot = np.zeros((3, model.nv)), np.zeros((3, model.nv))
-    mujoco.mj_jacSite(model, data, J_pos, J_rot, site)
-    return J_pos[:, :6], J_rot[:, :6]
-
-
 model, data = load("arm6")  # forwarded at q = 0
-J_pos_at_load, _ = jac_site(model, data, ee)
+J_pos_at_load, _ = site_jacobian(model, data, "end_effector", recompute=False)
 data.qpos[:6] = q_new
-J_pos_stale, _ = jac_site(model, data, ee)
+J_pos_stale, _ = site_jacobian(model, data, "end_effector", recompute=False)
 mujoco.mj_forward(model, data)
-J_pos_fresh, _ = jac_site(model, data, ee)
+J_pos_fresh, _ = site_jacobian(model, data, "end_effector", recompute=False)
 print(f"stale vs fresh Jacobian: largest difference {np.abs(J_pos_stale - J_pos_fresh).max():.4f} m/rad")
 print(f"stale vs the one at q = 0: largest difference {np.abs(J_pos_stale - J_pos_at_load).max():.1e} m/rad")
 
@@ -320,7 +319,7 @@ fresh = mujoco.MjData(model)
 fresh.qpos[:6] = q_new
 for field in ("site_xpos", "xpos", "xanchor", "xaxis", "cdof", "subtree_com"):
     print(f"fresh MjData: largest |{field}| = {np.abs(getattr(fresh, field)).max()}")
-J_pos, J_rot = jac_site(model, fresh, ee)
+J_pos, J_rot = site_jacobian(model, fresh, "end_effector", recompute=False)
 print("mj_jacSite on it: all zeros?", not J_pos.any() and not J_rot.any())
 
 # %% [markdown]
@@ -340,7 +339,7 @@ print("mj_jacSite on it: all zeros?", not J_pos.any() and not J_rot.any())
 # %%
 print("MuJoCo", mujoco.__version__)
 mujoco.mj_forward(model, fresh)
-J_ref = np.hstack(jac_site(model, fresh, ee))
+J_ref = np.hstack(site_jacobian(model, fresh, "end_effector", recompute=False))
 recipes = {
     "nothing": [],
     "mj_kinematics only": [mujoco.mj_kinematics],
@@ -353,13 +352,13 @@ for name, stages in recipes.items():
     d.qpos[:6] = q_new
     for stage in stages:
         stage(model, d)
-    J = np.hstack(jac_site(model, d, ee))
+    J = np.hstack(site_jacobian(model, d, "end_effector", recompute=False))
     print(f"fresh, {name:<26}: all zeros {str(not J.any()):<5}  error vs mj_forward {np.abs(J - J_ref).max():.1e}")
 model, used = load("arm6")  # computed at q = 0
-J_old = np.hstack(jac_site(model, used, ee))
+J_old = np.hstack(site_jacobian(model, used, "end_effector", recompute=False))
 used.qpos[:6] = q_new
 mujoco.mj_kinematics(model, used)
-J = np.hstack(jac_site(model, used, ee))
+J = np.hstack(site_jacobian(model, used, "end_effector", recompute=False))
 print(f"used at q = 0, then mj_kinematics only: all zeros {str(not J.any()):<5}  error vs mj_forward "
       f"{np.abs(J - J_ref).max():.1e}, vs the q = 0 Jacobian {np.abs(J - J_old).max():.1e}")
 
@@ -378,7 +377,7 @@ print(f"used at q = 0, then mj_kinematics only: all zeros {str(not J.any()):<5} 
 # So the fix for the troubleshooting row is: after every change of `qpos`, run `mj_forward`
 # (or at least `mj_kinematics` and `mj_comPos`) before reading positions or Jacobians.
 #
-# ## Exercise 2
+# ## Exercise 1
 #
 # A planar 2-link arm has $L_1 = L_2 = 0.3$ m. With the joints at $q = (45°, -30°)$, where is
 # the tip $(x, z)$? Work it out on paper: first the end of link 1, then link 2's contribution
@@ -388,7 +387,7 @@ print(f"used at q = 0, then mj_kinematics only: all zeros {str(not J.any()):<5} 
 
 # %%
 my_answer = (0.0621, 0.4719)
-print(check_exercise_2(my_answer))
+print(check_exercise_1(my_answer))
 
 # %% [markdown]
 # ## Check yourself

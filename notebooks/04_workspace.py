@@ -30,9 +30,9 @@
 # %%
 import numpy as np
 
-from armbook.exercises import check_exercise_1
-from armbook.fk import fk_2link
-from armbook.ik import ik_2link
+# Built on armbook.workspace, armbook.planar (this chapter's concept modules)
+from armbook.exercises.ch04_workspace import check_exercise_2
+from armbook.planar import fk_2link, ik_2link
 from armbook.workspace import annulus_radii, quick_distance_test, reach_report
 
 # %% [markdown]
@@ -197,7 +197,7 @@ for p in [(0.6, 0.0), (0.4, 0.2), (0.02, 0.0)]:
 # So use it as a screen before an inverse-kinematics solve, never as a proof that the solve
 # must succeed.
 #
-# ## Exercise 1
+# ## Exercise 2
 #
 # A 2-link arm has $L_1 = 0.3$ m and $L_2 = 0.25$ m. Which of the points $(0.4, 0.2)$,
 # $(0.6, 0)$ and $(0.1, 0.05)$ can it reach? Write your answers as `True` (reachable) or
@@ -206,7 +206,7 @@ for p in [(0.6, 0.0), (0.4, 0.2), (0.02, 0.0)]:
 
 # %%
 my_answers = [True, True, True]
-print(check_exercise_1(my_answers))
+print(check_exercise_2(my_answers))
 
 # %% [markdown]
 # ## Check yourself

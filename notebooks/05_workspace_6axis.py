@@ -42,12 +42,14 @@
 import numpy as np
 
 import armbook  # noqa: F401  (chooses the GL backend before mujoco is imported)
+# Built on armbook.workspace6 (this chapter's concept module)
 from armbook.fk import KinematicChain, fk_mujoco
 from armbook.models import load
-from armbook.workspace import quick_distance_test
-from armbook.workspace6 import (angle_to_radial_deg, ball_voxel_count, body_point_from_site, collision_flags,
-                                expected_in_limit_fraction, hole_report, occupancy, reach_by_direction,
-                                reach_statistics, sample_workspace)
+from armbook.studies.ch05_workspace_6axis import (angle_to_radial_deg, ball_voxel_count,
+                                                  body_point_from_site, collision_flags, reach_by_direction)
+from armbook.workspace import quick_distance_test, reach_bound
+from armbook.workspace6 import (expected_in_limit_fraction, hole_report, occupancy, reach_statistics,
+                                sample_workspace)
 
 model, data = load("arm6")
 chain = KinematicChain.from_model(model, "end_effector")
@@ -73,14 +75,13 @@ for j in chain.joints:
 # floor and J1 passes through it, so every distance below is measured from this point.
 
 # %%
-p_shoulder = data.xpos[model.body("link2").id].copy()
-upper_arm = np.linalg.norm(model.body("link3").pos)
-forearm = np.linalg.norm(model.body("link4").pos)
-tool = np.linalg.norm(model.site("end_effector").pos)
-reach_bound = upper_arm + forearm + tool
+bound = reach_bound(model, "end_effector")  # the shoulder and the fixed distances after it, read from the model
+p_shoulder = bound.p_world
+upper_arm, forearm, tool = bound.lengths
+reach_radius = bound.radius
 print(f"shoulder (J2 axis) at {p_shoulder} m")
 print(f"upper arm {upper_arm:.3f} m + forearm |(-0.28, 0, 0.03)| = {forearm:.4f} m + tool {tool:.3f} m "
-      f"= {reach_bound:.4f} m")
+      f"= {reach_radius:.4f} m")
 
 # %% [markdown]
 # That sum, 0.6566 m, is the radius of the quick distance test's sphere around the shoulder:
@@ -128,12 +129,12 @@ print(f"batched FK vs mj_kinematics on 200 samples: worst error below 1e-12 m: {
 # How far from the shoulder does the tool get, with and without limits?
 
 # %%
-stats_limited = reach_statistics(p_limited, p_shoulder, radius=reach_bound)
-stats_free = reach_statistics(samples.p_world, p_shoulder, radius=reach_bound)
+stats_limited = reach_statistics(p_limited, p_shoulder, radius=reach_radius)
+stats_free = reach_statistics(samples.p_world, p_shoulder, radius=reach_radius)
 print("with limits:   ", stats_limited)
 print("without limits:", stats_free)
-print(f"sampled maximum reach falls {1e6 * (reach_bound - stats_limited.r_max):.0f} µm short of the bound "
-      f"(with limits) and {1e6 * (reach_bound - stats_free.r_max):.0f} µm (without)")
+print(f"sampled maximum reach falls {1e6 * (reach_radius - stats_limited.r_max):.0f} µm short of the bound "
+      f"(with limits) and {1e6 * (reach_radius - stats_free.r_max):.0f} µm (without)")
 
 # %% [markdown]
 # Every sample lies inside the sphere (the fraction is exactly 1, as it must be), and the
@@ -148,7 +149,7 @@ q3 = np.arctan2(-model.body("link4").pos[0], model.body("link4").pos[2])
 q_stretched = np.array([0.0, 0.0, q3, 0.0, np.pi / 2 - q3, 0.0])
 p_top = chain.fk(q_stretched)[:3, 3]
 print(f"q3 = {np.degrees(q3):.2f} deg, q5 = {np.degrees(np.pi / 2 - q3):.2f} deg -> tool at {p_top.round(4)} m")
-print(f"distance from the shoulder {np.linalg.norm(p_top - p_shoulder):.6f} m = bound {reach_bound:.6f} m")
+print(f"distance from the shoulder {np.linalg.norm(p_top - p_shoulder):.6f} m = bound {reach_radius:.6f} m")
 
 # %% [markdown]
 # So, measured from the shoulder, the quick distance test is as tight as a sphere can be: it
@@ -165,7 +166,7 @@ print("from the floor origin:", quick_distance_test(p_floor_point, base, [p_shou
 print("from the shoulder:    ", quick_distance_test(p_floor_point, p_shoulder, [upper_arm, forearm, tool]))
 on_floor = np.abs(p_limited[:, 2]) < 0.01
 print(f"farthest in-limit sample within 1 cm of the floor: {np.hypot(*p_limited[on_floor, :2].T).max():.3f} m "
-      f"from the J1 axis (the sphere allows {np.sqrt(reach_bound**2 - (p_shoulder[2] - 0.01)**2):.3f} m at z = 1 cm)")
+      f"from the J1 axis (the sphere allows {np.sqrt(reach_radius**2 - (p_shoulder[2] - 0.01)**2):.3f} m at z = 1 cm)")
 
 # %% [markdown]
 # Use the point where the first axes meet (here the shoulder, since J1 and J2 intersect) as
@@ -183,10 +184,10 @@ print(f"farthest in-limit sample within 1 cm of the floor: {np.hypot(*p_limited[
 # %%
 from armbook.demos.workspace6 import difference_figure, direction_figure, slice_pair_figure, wrist_figure
 
-slice_pair_figure(p_limited, samples.p_world, ("x", "z"), 0.0, 0.02, p_shoulder, reach_bound)
+slice_pair_figure(p_limited, samples.p_world, ("x", "z"), 0.0, 0.02, p_shoulder, reach_radius)
 
 # %%
-slice_pair_figure(p_limited, samples.p_world, ("x", "y"), p_shoulder[2], 0.02, p_shoulder, reach_bound)
+slice_pair_figure(p_limited, samples.p_world, ("x", "y"), p_shoulder[2], 0.02, p_shoulder, reach_radius)
 
 # %% [markdown]
 # What the slices show:
@@ -215,9 +216,9 @@ slice_pair_figure(p_limited, samples.p_world, ("x", "y"), p_shoulder[2], 0.02, p
 voxel = 0.02
 occ_limited = occupancy(p_limited, voxel)
 occ_free = occupancy(samples.p_world, voxel)
-ball_volume = 4 / 3 * np.pi * reach_bound**3
-ball_cells = ball_voxel_count(p_shoulder, reach_bound, voxel)
-print(f"ball of radius {reach_bound:.4f} m: {ball_volume:.3f} m³; it touches {ball_cells:,} voxels "
+ball_volume = 4 / 3 * np.pi * reach_radius**3
+ball_cells = ball_voxel_count(p_shoulder, reach_radius, voxel)
+print(f"ball of radius {reach_radius:.4f} m: {ball_volume:.3f} m³; it touches {ball_cells:,} voxels "
       f"({ball_cells * voxel**3:.3f} m³)")
 print(f"without limits: {occ_free.n_cells:,} voxels, {occ_free.volume:.3f} m³ "
       f"({occ_free.n_cells / ball_cells:.1%} of the ball's voxels found)")
@@ -284,7 +285,7 @@ print(f"total {holes.n_holes} voxels = {holes.volume_holes:.4f} m³ = {holes.vol
 
 # %%
 difference_figure(p_limited_all, samples.p_world, [(("x", "z"), 0.0), (("x", "y"), p_shoulder[2])], 0.02,
-                  p_shoulder, reach_bound, min_count=5)
+                  p_shoulder, reach_radius, min_count=5)
 
 # %% [markdown]
 # Three places, all small: the hole around the shoulder, the bottom of the ball straight
@@ -303,20 +304,20 @@ difference_figure(p_limited_all, samples.p_world, [(("x", "z"), 0.0), (("x", "y"
 by_direction_limited = reach_by_direction(p_limited_all, p_shoulder, n_elevation=36, n_azimuth=72)
 by_direction_free = reach_by_direction(samples.p_world, p_shoulder, n_elevation=36, n_azimuth=72)
 for name, reach in (("with limits", by_direction_limited), ("without limits", by_direction_free)):
-    short_mm = 1000 * (reach_bound - reach.r_max)
+    short_mm = 1000 * (reach_radius - reach.r_max)
     print(f"{name:>14}: {np.mean(short_mm > 10):.1%} of directions fall > 1 cm short, "
           f"deepest {short_mm.max():.0f} mm, median {np.median(short_mm):.1f} mm")
-i, j = np.unravel_index(np.argmax(reach_bound - by_direction_limited.r_max), by_direction_limited.r_max.shape)
+i, j = np.unravel_index(np.argmax(reach_radius - by_direction_limited.r_max), by_direction_limited.r_max.shape)
 azimuth = np.degrees(by_direction_limited.azimuth_edges[j:j + 2].mean())
 elevation = np.degrees(np.arcsin(by_direction_limited.sin_elevation_edges[i:i + 2].mean()))
 print(f"deepest dent at azimuth {azimuth:.1f} deg, elevation {elevation:.1f} deg from the shoulder")
-bottom_row = 1000 * (reach_bound - by_direction_limited.r_max[0])
+bottom_row = 1000 * (reach_radius - by_direction_limited.r_max[0])
 print(f"directions more than {-np.degrees(np.arcsin(by_direction_limited.sin_elevation_edges[1])):.0f} deg below "
       f"the shoulder: median shortfall {np.median(bottom_row):.0f} mm with limits, "
-      f"{np.median(1000 * (reach_bound - by_direction_free.r_max[0])):.0f} mm without")
+      f"{np.median(1000 * (reach_radius - by_direction_free.r_max[0])):.0f} mm without")
 
 # %%
-direction_figure(by_direction_limited, by_direction_free, reach_bound)
+direction_figure(by_direction_limited, by_direction_free, reach_radius)
 
 # %% [markdown]
 # The answer is: hardly. The outer boundary of this arm's tool point is the smooth sphere
@@ -336,7 +337,7 @@ direction_figure(by_direction_limited, by_direction_free, reach_bound)
 # $p_{wc} = p_{tool} - R_{world,tool}\,p_{link6,tool}$ (`body_point_from_site`).
 
 # %%
-from armbook.workspace6 import body_origin_chain
+from armbook.studies.ch05_workspace_6axis import body_origin_chain
 
 wrist_chain = body_origin_chain(chain)
 p_wrist_free = wrist_chain.fk_batch(samples.q, check_limits=False)
@@ -409,7 +410,7 @@ print(f"of which the inner ball between {wrist_distance(q3_folded):.3f} and {wri
 tool_axis = -R_limited[:, :, 0]
 angle = angle_to_radial_deg(p_limited, tool_axis, p_shoulder)
 r_limited = np.linalg.norm(p_limited - p_shoulder, axis=1)
-for lo, hi in [(0.1, 0.3), (0.3, 0.5), (0.5, 0.6), (0.6, 0.64), (0.64, 0.65), (0.65, reach_bound)]:
+for lo, hi in [(0.1, 0.3), (0.3, 0.5), (0.5, 0.6), (0.6, 0.64), (0.64, 0.65), (0.65, reach_radius)]:
     shell = (r_limited >= lo) & (r_limited < hi)
     print(f"r in [{lo:.2f}, {hi:.3f}) m: {shell.sum():7,} samples, tool within {angle[shell].max():5.1f} deg "
           "of pointing straight outwards")
@@ -433,8 +434,8 @@ print(f"touching the floor: {flags.floor.mean():.1%}; touching itself or its ped
       f"collision-free: {flags.free.mean():.1%}")
 free_tool = p_limited[:20_000][flags.free]
 print(f"collision-free tool heights: {free_tool[:, 2].min():.3f} .. {free_tool[:, 2].max():.3f} m")
-cap = reach_bound - p_shoulder[2]
-print(f"the ball below the floor: {np.pi * cap**2 * (3 * reach_bound - cap) / 3 / ball_volume:.1%} of its volume")
+cap = reach_radius - p_shoulder[2]
+print(f"the ball below the floor: {np.pi * cap**2 * (3 * reach_radius - cap) / 3 / ball_volume:.1%} of its volume")
 
 # %% [markdown]
 # Collisions cost far more than the joint limits: about a fifth of all in-limit configurations
@@ -459,7 +460,7 @@ print(f"the ball below the floor: {np.pi * cap**2 * (3 * reach_bound - cap) / 3 
 # why: a live widget (nbval cannot compare widget views)
 from armbook.demos.workspace6 import slice_explorer
 
-explorer = slice_explorer(p_limited_all, q_limited_all, samples.p_world, p_shoulder, reach_bound, half_width=0.02,
+explorer = slice_explorer(p_limited_all, q_limited_all, samples.p_world, p_shoulder, reach_radius, half_width=0.02,
                           min_count=5, mode="compare")
 explorer.offline("slice", np.linspace(-0.60, 0.60, 21), title="Slide the vertical (XZ) slab through y")
 explorer.controls["plane"].value = "xy"

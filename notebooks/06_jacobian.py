@@ -37,13 +37,16 @@ import armbook  # noqa: F401  (chooses the GL backend before mujoco is imported)
 import mujoco
 import numpy as np
 
+# Built on armbook.jacobian (this chapter's concept module)
+from armbook.exercises.ch06_jacobian import check_exercise_3
 from armbook.fk import KinematicChain
-from armbook.frames import so3_log  # the book's one SO(3) log map
-from armbook.jacobian import (MACHINE_EPS, check_exercise_3, dof_table, fd_error_sweep, first_crossing,
-                              linearisation_error, load_with_body_first, manipulability, numeric_jacobian,
-                              numeric_pose_jacobian, optimal_step, planar_rows, site_jacobian)
-from armbook.joints import scalar_joints, set_q
+from armbook.jacobian import (linearisation_error, manipulability, numeric_jacobian, numeric_pose_jacobian,
+                              site_jacobian, task_rows)
+from armbook.joints import path_joints, scalar_joints, set_q
 from armbook.models import load, site_id
+from armbook.so3 import so3_log
+from armbook.studies.ch06_jacobian import (MACHINE_EPS, dof_columns, fd_error_sweep, first_crossing,
+                                           load_with_body_first, optimal_step)
 
 np.set_printoptions(precision=4, suppress=True)
 
@@ -150,7 +153,7 @@ planar_demo
 
 # %%
 print(f"singular values of the 3x3 J_pos:      {manipulability(J_pos).sigma} m/rad")
-J_xz = planar_rows(J_pos)
+J_xz = task_rows(J_pos, "xz")
 print(f"singular values of its x, z rows (2x3): {manipulability(J_xz).sigma} m/rad")
 
 # %% [markdown]
@@ -158,7 +161,7 @@ print(f"singular values of its x, z rows (2x3): {manipulability(J_xz).sigma} m/r
 # configuration, because no hinge about $Y$ can move the tip along $Y$. A singularity is a
 # configuration where the arm loses a direction it normally has. For a planar arm the
 # directions it has are $x$ and $z$, so every statement about singularity, the ellipse and the
-# manipulability measure uses the 2x3 matrix of the $x$ and $z$ rows, `planar_rows(J_pos)`.
+# manipulability measure uses the 2x3 matrix of the $x$ and $z$ rows, `task_rows(J_pos, "xz")`.
 # (Feed the 3x3 matrix to a singularity test and it reports "singular" everywhere.)
 #
 # ## The manipulability ellipse and Yoshikawa's measure
@@ -179,7 +182,7 @@ print(f"singular values of its x, z rows (2x3): {manipulability(J_xz).sigma} m/r
 for label, q in [("chapter q", q_chapter), ("elbow bent", np.radians([20, -90, 60])),
                  ("stretched up", np.zeros(3)), ("nearly stretched", np.array([0.01, -0.01, 0.005]))]:
     set_q(model, data, joints, q)
-    J2 = planar_rows(site_jacobian(model, data, "tip", joints)[0])
+    J2 = task_rows(site_jacobian(model, data, "tip", joints)[0], "xz")
     m = manipulability(J2)
     print(f"{label:>16}: σ = ({m.sigma[0]:.4f}, {m.sigma[1]:.5f}) m/rad, w = {m.w:.5f}, "
           f"√det(J Jᵀ) = {np.sqrt(max(np.linalg.det(J2 @ J2.T), 0.0)):.5f}, σ1/σ2 = {m.condition:.3g}")
@@ -222,8 +225,8 @@ arm_demo
 
 # %%
 model6, data6 = load("arm6")
-arm = scalar_joints(model6, ["j1", "j2", "j3", "j4", "j5", "j6"])
-home_deg = np.array([0.0, -20.0, 40.0, 0.0, -50.0, 0.0])
+arm = path_joints(model6, "end_effector")  # j1..j6, the chain to the tool
+home_deg = np.degrees(model6.key("ready").qpos[:6])  # the "ready" keyframe of arm6.xml
 wrist_x, _, wrist_z = model6.body("link4").pos
 print(f"stretched elbow at q3 = atan2({-wrist_x:.2f}, {wrist_z:.2f}) = {np.degrees(np.arctan2(-wrist_x, wrist_z)):.1f}°")
 
@@ -455,23 +458,15 @@ linearisation_figure(norms, lin_errors)
 
 # %%
 m_, d_ = load("arm6")  # mj_forward has run at q = 0
-sid = mujoco.mj_name2id(m_, mujoco.mjtObj.mjOBJ_SITE, "end_effector")
 q_new = np.radians([10, -20, 30, 40, -50, 60])
 ref = mujoco.MjData(m_)
 ref.qpos[:6] = q_new
 mujoco.mj_forward(m_, ref)
-jacp_ref, jacr_ref = np.zeros((3, m_.nv)), np.zeros((3, m_.nv))
-mujoco.mj_jacSite(m_, ref, jacp_ref, jacr_ref, sid)
-
-
-def jac(d):
-    jacp, jacr = np.zeros((3, m_.nv)), np.zeros((3, m_.nv))
-    mujoco.mj_jacSite(m_, d, jacp, jacr, sid)
-    return jacp, jacr
+jacp_ref, jacr_ref = site_jacobian(m_, ref, "end_effector", recompute=False)  # mj_jacSite as MuJoCo gives it
 
 
 def jac_error(d):
-    jacp, jacr = jac(d)
+    jacp, jacr = site_jacobian(m_, d, "end_effector", recompute=False)
     return np.abs(jacp - jacp_ref).max(), np.abs(jacr - jacr_ref).max()
 
 
@@ -483,7 +478,7 @@ mujoco.mj_comPos(m_, d_)
 print("after mj_kinematics + mj_comPos: jacp error %.1e, jacr error %.1e" % jac_error(d_))
 fresh = mujoco.MjData(m_)
 fresh.qpos[:6] = q_new
-jacp_fresh, jacr_fresh = jac(fresh)
+jacp_fresh, jacr_fresh = site_jacobian(m_, fresh, "end_effector", recompute=False)
 print(f"fresh MjData, nothing run:       largest |entry| of jacp {np.abs(jacp_fresh).max():.1f}, "
       f"of jacr {np.abs(jacr_fresh).max():.1f}")
 
@@ -514,10 +509,10 @@ print(f"fresh MjData, nothing run:       largest |entry| of jacp {np.abs(jacp_fr
 model_a, data_a = load("arm6")
 model_b, data_b = load_with_body_first("arm6", "block")
 for label, m_ in (("arm6.xml", model_a), ("block first", model_b)):
-    rows = dof_table(m_)
+    rows = dof_columns(m_)
     print(f"{label:>12}: nv = {m_.nv}; dofs 0-5 belong to {sorted({r[1] for r in rows[:6]})}, "
           f"j1 is dof {next(r[0] for r in rows if r[1] == 'j1')}")
-arm_names = ["j1", "j2", "j3", "j4", "j5", "j6"]
+arm_names = [j.name for j in arm]
 q_arm = np.radians(home_deg)
 for label, m_, d_ in (("arm6.xml", model_a, data_a), ("block first", model_b, data_b)):
     set_q(m_, d_, scalar_joints(m_, arm_names), q_arm)
@@ -601,7 +596,7 @@ print(check_exercise_3(J_stale))
 #    m/s per rad/s, i.e. m/rad for a hinge (m/m for a slide). For the rotation part, rad/rad.
 # 2. The arm only moves in the $XZ$ plane, so the $y$-row is identically zero; a zero singular
 #    value that is there at *every* configuration is a property of the coordinates, not a lost
-#    direction. Use the $x, z$ rows (`planar_rows`) for singularity tests and the ellipse.
+#    direction. Use the $x, z$ rows (`task_rows`) for singularity tests and the ellipse.
 # 3. Truncation error scales like $\varepsilon$: about $E/10$ (round-off is still negligible there).
 #    A central difference is second order, error $\sim\varepsilon^2$: at $10^{-4}$ it is several orders of
 #    magnitude below $E$ (compare the two curves in the plot at $10^{-4}$).

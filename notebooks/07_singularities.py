@@ -41,13 +41,13 @@ import armbook  # noqa: F401  (first: it picks MuJoCo's OpenGL backend before mu
 import mujoco
 import numpy as np
 
-from armbook.jacobian import site_jacobian
-from armbook.joints import scalar_joints, set_q
+# Built on armbook.singularity (this chapter's concept module)
+from armbook.jacobian import motion_plane, site_jacobian
+from armbook.joints import path_joints, scalar_joints, set_q
 from armbook.models import load
-from armbook.singularity import (
-    SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA, dls_gain_max, dls_step, format_sweep_table, lost_direction,
-    motion_plane, near_straight_q, pinv_step, planar_jacobian, planar_sweep, sigma_min, singular_values,
-)
+from armbook.singularity import dls_gain_max, dls_step, lost_direction, pinv_step, sigma_min, singular_values
+from armbook.studies.ch07_singularities import (SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA, format_sweep_table,
+                                                near_straight_q, planar_jacobian, planar_sweep)
 
 model, data = load("planar_3link")
 joints = scalar_joints(model)
@@ -347,10 +347,11 @@ rcond_plot
 # towards $+X$ as a hinge about $+Y$ turns it, is read from the model:
 
 # %%
-from armbook.singularity import arm6_singular_poses, arm_plane_geometry, arm6_sigma, shift_reference, twist_jacobian
+from armbook.singularity import shift_reference, twist_jacobian
+from armbook.studies.ch07_singularities import arm6_sigma, arm6_singular_poses, arm_plane_geometry
 
 arm, arm_data = load("arm6")
-arm_joints = scalar_joints(arm, ["j1", "j2", "j3", "j4", "j5", "j6"])
+arm_joints = path_joints(arm, "end_effector")  # j1..j6
 geometry = arm_plane_geometry(arm)
 j3_range = [math.degrees(v) for v in (arm_joints[2].lower, arm_joints[2].upper)]
 print(f"upper arm J2 -> J3: {geometry.upper_length:.3f} m at {math.degrees(geometry.upper_angle):.2f} deg")
@@ -535,7 +536,7 @@ print("verdict:", verdict)
 # Fix the two lines and run it again. (Tolerance: 1 %.)
 
 # %%
-from armbook.singularity import check_exercise_4
+from armbook.exercises.ch07_singularities import check_exercise_4
 
 set_q(model, data, joints, near_straight_q(0.005))
 J_pos, _ = site_jacobian(model, data, "tip", joints)

@@ -46,8 +46,11 @@
 # %%
 import numpy as np
 
+# Built on armbook.ik, armbook.ik_analytic, armbook.ik_choice (this chapter's concept modules)
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver, solve_ik
+from armbook.ik_analytic import SphericalWristIK
+from armbook.ik_choice import select_solution
 from armbook.models import load
 
 model, data = load("arm6")
@@ -116,14 +119,13 @@ print("returned q (deg):", np.round(np.degrees(pose_result.q), 1))
 
 # %%
 from armbook.demos.ik import convergence_figure
-from armbook.ik_analytic import SphericalWristIK
 
 solver = IKSolver(model, "end_effector")
 analytic = SphericalWristIK(model, "end_effector")
 q_stretched = np.array([0.3, -1.0, -analytic.phi + 0.05, 0.0, 0.1, 0.0])  # elbow 0.05 rad short of straight
 p_edge = chain.fk(q_stretched)[:3, 3]
-print(f"edge target: {np.linalg.norm(p_edge - solver.reach()[1]):.4f} m from the shoulder "
-      f"(the reach from there is at most {solver.reach()[2]:.4f} m)")
+print(f"edge target: {solver.reach.distance(p_edge):.4f} m from the shoulder "
+      f"(the reach from there is at most {solver.reach.radius:.4f} m)")
 by_alpha = {f"α = {a}": solver.solve(T_goal[:3, 3], q0=np.zeros(6), alpha=a) for a in (0.1, 0.3, 0.5, 0.8, 1.0)}
 by_lam = {f"λ = {lam}": solver.solve(p_edge, q0=np.zeros(6), lam=lam) for lam in (0.005, 0.02, 0.1, 0.3)}
 for label, r in {**by_alpha, **by_lam}.items():
@@ -166,7 +168,7 @@ for cap in (0.5, None):
 # that says what happened and why:
 
 # %%
-shoulder = solver.reach()[1]
+shoulder = solver.reach.p_world
 far = solver.solve(shoulder + np.array([-0.9, 0.0, 0.0]), q0=np.zeros(6))
 print("success:", far.success, "| reason:", far.reason, "| iterations:", far.iterations)
 print(far.message)
@@ -181,7 +183,8 @@ print("q within the limits:", bool(np.all((far.q >= chain.lower) & (far.q <= cha
 # robot. Position-only succeeds; the full pose stalls:
 
 # %%
-from armbook.frames import make_transform, rot_z
+from armbook.frames import make_transform
+from armbook.so3 import rot_z
 
 T_back = make_transform(rot_z(np.pi), [-0.45, 0.0, 0.35])  # TCP frame turned half a turn: the tool points along +X
 print("position only:", solver.solve(T_back[:3, 3], q0=np.zeros(6)))
@@ -340,7 +343,7 @@ print(analytic.solve(T_back).reason)
 # move). For one example:
 
 # %%
-from armbook.ik_analytic import compare_strategies, select_solution
+from armbook.studies.ch08_inverse_kinematics import compare_strategies
 
 q_current = np.radians([-30.0, -20.0, 60.0, 90.0, -30.0, 200.0])
 print("weights (kg swung per joint):", np.round(analytic.space.weights, 2))
@@ -375,7 +378,7 @@ for st in compare_strategies(results, Q_current):
 # configuration, and compare its answer with the analytic solution nearest that start.
 
 # %%
-from armbook.ik_analytic import landing_study
+from armbook.studies.ch08_inverse_kinematics import landing_study
 
 study = landing_study(model, n=200, seed=8)
 print(f"{study.n} targets from random starts:")
@@ -426,7 +429,7 @@ print(f"analytic (all solutions):       {t_analytic * 1e3:.2f} ms per pose  ({t_
 
 # %%
 from armbook.demos.ik import count_histogram_figure
-from armbook.ik_analytic import solution_counts
+from armbook.studies.ch08_inverse_kinematics import solution_counts
 
 counts = solution_counts(model, n=1000, seed=4)
 histogram = np.bincount(counts, minlength=9)

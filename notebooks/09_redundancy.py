@@ -37,14 +37,16 @@ from collections import Counter
 
 import numpy as np
 
+# Built on armbook.redundancy, armbook.self_motion (this chapter's concept modules)
 from armbook.fk import KinematicChain
 from armbook.models import load
-from armbook.redundancy import PositionTask, degree_of_redundancy, nullspace_projector
+from armbook.redundancy import degree_of_redundancy, nullspace_projector
+from armbook.self_motion import SelfMotion
 
 arm, arm_data = load("arm6")
 planar, planar_data = load("planar_3link")
-arm_task = PositionTask(arm, "end_effector")     # the tool position: 3 rows, 6 joints
-planar_task = PositionTask(planar, "tip", plane="xz")  # the tip in the XZ plane: 2 rows, 3 joints
+arm_task = SelfMotion(arm, "end_effector")     # the tool position: 3 rows, 6 joints
+planar_task = SelfMotion(planar, "tip", plane="xz")  # the tip in the XZ plane: 2 rows, 3 joints
 rng = np.random.default_rng(0)
 for label, task in [("arm6, tool position", arm_task), ("planar 3-link, tip in XZ", planar_task)]:
     Q = rng.uniform(task.lower, task.upper, size=(500, task.n))
@@ -204,7 +206,7 @@ iteration_figure(runs, {name: [limit_margin(q, lower, upper) for q in qs] for na
 # the best it met on the way.
 
 # %%
-from armbook.redundancy import bias_study, summarise
+from armbook.studies.ch09_redundancy import bias_study, summarise
 
 CHAPTER_STALL = 0.065  # m: "the tip stalls about 6.5 cm from the target"
 study = bias_study(arm, targets, **SETTINGS)
@@ -287,7 +289,7 @@ margin_figure(margins)
 # secondary objective is never asked whether it is done. (The naive bias scores better on this measure
 # only because it is allowed to leave the target.)
 #
-# `PositionTask.settle` keeps going where the solver stopped: 100 more steps
+# `SelfMotion.settle` keeps going where the solver stopped: 100 more steps
 # $q \leftarrow q + N(q)\,b(q)$, each followed by a correction that holds the tool (see self-motion below).
 # That is what the projected term was meant to do. It helps, but on arm6 less than one might hope: the median
 # margin rises from 0.146 to 0.163 and the 10th percentile from 0.048 to 0.064, and answers with a joint at a
@@ -396,13 +398,13 @@ for label, model, task, p_target in [("planar 3-link", planar, planar_task, np.a
 # drift adds up to about $s\,h\,\kappa/2$: first order in $h$, so smaller steps shrink it but never remove it.
 # The cure is to pull the tip back after every step with one position-IK (Newton) step,
 # $q \leftarrow q + J^+\,(p_{hold} - p(q))$, which removes the error to first order and leaves a remainder of
-# the order of the square of the (already small) error. `PositionTask.path` does both, with and without
+# the order of the square of the (already small) error. `SelfMotion.path` does both, with and without
 # the correction:
 
 # %%
-from armbook.demos.redundancy import SELF_MOTION_DIRECTION, SELF_MOTION_START
+from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
 
-q_start = SELF_MOTION_START
+q_start = planar.key("folded").qpos.copy()  # the model's "folded" keyframe
 p_hold = planar_task.tip(q_start)
 print(f"planar 3-link from q = {q_start} rad, tip held at ({p_hold[0]:.3f}, {p_hold[1]:.3f}) m")
 d = planar_task.projector(q_start) @ SELF_MOTION_DIRECTION

@@ -43,13 +43,15 @@
 # %%
 import numpy as np
 
+# Built on armbook.troubleshooting (this chapter's concept module)
+from armbook.demos.troubleshooting import error_figure
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver, orientation_error, solve_ik
 from armbook.jacobian import site_jacobian
 from armbook.joints import JointRangeError, check_q, set_q
 from armbook.models import load, site_id
-from armbook.troubleshooting import chain_lengths, distinct_configurations, error_figure, naive_ik
-from armbook.workspace import quick_distance_test
+from armbook.troubleshooting import distinct_configurations, naive_ik
+from armbook.workspace import quick_distance_test, reach_bound
 
 import mujoco  # after armbook, which chooses the GL backend
 
@@ -68,7 +70,8 @@ deg = np.degrees
 # per step:
 
 # %%
-p_shoulder, lengths = chain_lengths(arm, "end_effector", from_joint="j2")
+bound = reach_bound(arm, "end_effector")  # the shoulder (J2 axis) and the fixed lengths after it
+p_shoulder, lengths = bound.p_world, bound.lengths
 far_target = p_shoulder + np.array([-0.9, 0.0, 0.0])
 run = naive_ik(arm, arm_data, far_target, site="end_effector", q0=np.zeros(6), step="pinv", iterations=20)
 print("error per iteration (m):   ", " ".join(f"{e:.2f}" for e in run.error))
@@ -90,7 +93,7 @@ error_figure({"plain pseudo-inverse loop, target out of reach":
 # ### Fix
 #
 # Screen the target before solving. The quick distance test of chapter 4 needs a base point
-# and the link lengths; `chain_lengths` reads both from the model: the J2 axis (it stays put
+# and the link lengths; `reach_bound` reads both from the model: the J2 axis (it stays put
 # whatever J1 does) and the fixed distances from there along the chain to the tool. A target
 # farther than their sum is certainly unreachable. The solver, given the target anyway, stops
 # by itself and says why:
@@ -121,7 +124,8 @@ print(f"best attempt {result.residual:.4f} m from the target; no configuration c
 # The plain pseudo-inverse loop:
 
 # %%
-from armbook.singularity import near_straight_q, planar_jacobian, sigma_min
+from armbook.singularity import sigma_min
+from armbook.studies.ch07_singularities import near_straight_q, planar_jacobian
 
 q_straight = near_straight_q(0.001)
 J_xz, plane = planar_jacobian(planar, planar_data, q_straight)
@@ -255,14 +259,11 @@ print(f"orientation error: {deg(np.linalg.norm(orientation_error(T_goal[:3, :3],
 # then on a brand-new one:
 
 # %%
-ee = site_id(arm, "end_effector")
 q_new = np.radians([10.0, -20.0, 30.0, 40.0, -50.0, 60.0])
 
 
-def jac_site(model, data):
-    J_pos, J_rot = np.zeros((3, model.nv)), np.zeros((3, model.nv))
-    mujoco.mj_jacSite(model, data, J_pos, J_rot, ee)
-    return np.vstack([J_pos, J_rot])[:, :6]
+def jac_site(model, data):  # mj_jacSite as MuJoCo gives it: nothing recomputed
+    return np.vstack(site_jacobian(model, data, "end_effector", recompute=False))
 
 
 model, used = load("arm6")
@@ -333,8 +334,9 @@ for q in distinct_configurations(converged):
 # warm start moves it a little, and picks the solution the closed form calls nearest:
 
 # %%
-from armbook.frames import angle_difference
-from armbook.ik_analytic import SphericalWristIK, select_solution
+from armbook.so3 import angle_difference
+from armbook.ik_analytic import SphericalWristIK
+from armbook.ik_choice import select_solution
 
 analytic = SphericalWristIK(arm, "end_effector")
 q_now = next(s.q for s in analytic.solve(T_goal).solutions if s.branch.startswith("back, elbow up"))

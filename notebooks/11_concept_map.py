@@ -31,6 +31,7 @@
 # %%
 from IPython.display import Markdown
 
+# Built on armbook.glossary (this chapter's concept module)
 from armbook.glossary import CONCEPTS, GLOSSARY, check_entries, markdown_table
 
 # %% [markdown]
@@ -58,8 +59,7 @@ from armbook.joints import set_q
 from armbook.models import load
 from armbook.redundancy import degree_of_redundancy
 from armbook.singularity import singular_values
-from armbook.troubleshooting import chain_lengths
-from armbook.workspace import quick_distance_test
+from armbook.workspace import reach_bound
 
 model, data = load("arm6")
 chain = KinematicChain.from_model(model, "end_effector")
@@ -74,8 +74,8 @@ set_q(model, data, joints, q)
 J_pos, J_rot = site_jacobian(model, data, "end_effector", joints)  # recomputes the kinematics first
 print("pose / TCP:  MuJoCo's end_effector site pose equals the FK transform:",
       np.allclose(site_pose(model, data, "end_effector").T, T_world_tcp, atol=1e-12))
-p_shoulder, lengths = chain_lengths(model, "end_effector", from_joint="j2")
-print("workspace:  ", quick_distance_test(p_shoulder + [0.9, 0, 0], p_shoulder, lengths))
+bound = reach_bound(model, "end_effector")
+print("workspace:  ", bound.quick_test(bound.p_world + [0.9, 0, 0]))
 J = np.vstack([J_pos, J_rot])
 print("Jacobian:    6 x 6, singular values", singular_values(J).round(3))
 set_q(model, data, joints, np.zeros(6))

@@ -317,3 +317,43 @@ def check_chapter(browser, url: str, settings: str, chapter: str, steps: int = S
     finally:
         page.close()
         shut_down_kernels(url)
+
+
+def chapter_tests(overrides: dict[str, dict] | None, settings_name: str):
+    """The fixtures and the test of one JupyterLab run over every chapter, for a test module.
+
+    Returns (lab_url fixture, browser fixture, test function); a module assigns them to module
+    names so that pytest collects them. One module per setting lets the runs go side by side.
+    """
+    import pytest
+
+    from browser import CHROMIUM_ARGS, require_browser
+
+    from armbook.export import book_notebooks
+
+    report: dict[str, dict] = {}
+
+    @pytest.fixture(scope="module")
+    def lab_url():
+        require_browser()
+        build = REPO / "build"
+        build.mkdir(exist_ok=True)
+        with jupyterlab(overrides, log_path=build / f"lab-test-{settings_name}.log") as url:
+            yield url
+        (build / f"lab-report-{settings_name}.json").write_text(json.dumps(report, indent=1))
+
+    @pytest.fixture(scope="module")
+    def browser():
+        executable = require_browser()
+        from playwright.sync_api import sync_playwright
+
+        with sync_playwright() as p:
+            chromium = p.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
+            yield chromium
+            chromium.close()
+
+    @pytest.mark.parametrize("chapter", [p.name for p in book_notebooks()])
+    def test_every_control_of_every_demo_updates_every_step(lab_url, browser, chapter):
+        report[chapter] = check_chapter(browser, lab_url, settings_name, chapter)
+
+    return lab_url, browser, test_every_control_of_every_demo_updates_every_step

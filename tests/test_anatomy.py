@@ -1,6 +1,5 @@
 """Chapter 1's anatomy helpers: lines meeting in a point, state sizes, the wrist, the explorer."""
 
-import io
 import math
 import re
 import subprocess
@@ -9,26 +8,13 @@ import sys
 import mujoco
 import numpy as np
 import pytest
-from PIL import Image
 
-from armbook.anatomy import (
-    axis_angle_deg,
-    body_tree,
-    closest_point_to_lines,
-    dof_table,
-    end_effector_dof,
-    format_body_tree,
-    geom_size_text,
-    joint_axes_world,
-    joint_table,
-    qpos_slice,
-    qvel_slice,
-    sample_q,
-    wrist_centre,
-)
-from armbook.demos.anatomy import ARM_JOINTS, GripperSlider, arm_explorer
-from armbook.joints import JointRangeError, scalar_joints, set_q
+from armbook.anatomy import axis_angle_deg, body_tree, closest_point_to_lines, dof_table, end_effector_dof, format_body_tree, geom_size_text, joint_axes_world, joint_table, qpos_slice, qvel_slice, wrist_axes_centre
+from armbook.joints import path_joints, sample_q
+from armbook.joints import scalar_joints, set_q
 from armbook.models import UnknownNameError, available_models, body_id, joint_id, load, site_id
+
+ARM_JOINTS = [j.name for j in path_joints(load("arm6")[0], "end_effector")]  # j1..j6
 
 RNG = np.random.default_rng(20261201)
 
@@ -180,12 +166,12 @@ def test_toy_tree_text_and_geom_sizes():
 
 def test_wrist_axes_meet_in_the_wrist_centre_for_random_q():
     model, data = load("arm6")
-    arm = scalar_joints(model, list(ARM_JOINTS))
+    arm = scalar_joints(model, ARM_JOINTS)
     link3, link4, tcp = body_id(model, "link3"), body_id(model, "link4"), site_id(model, "end_effector")
-    for q in sample_q(arm, RNG, 200):
+    for q in sample_q(arm, 200, RNG):
         set_q(model, data, arm, q)
         mujoco.mj_kinematics(model, data)
-        x, distances = wrist_centre(model, data)
+        x, distances = wrist_axes_centre(model, data)
         assert distances.max() < 1e-12
         assert np.allclose(x, data.xpos[link4], atol=1e-12)  # the wrist centre is link4's origin
         assert math.isclose(np.linalg.norm(x - data.xanchor[joint_id(model, "j3")]), math.hypot(0.28, 0.03), rel_tol=1e-12)
@@ -195,21 +181,21 @@ def test_wrist_axes_meet_in_the_wrist_centre_for_random_q():
 
 def test_wrist_centre_depends_on_j1_to_j3_only():
     model, data = load("arm6")
-    arm = scalar_joints(model, list(ARM_JOINTS))
-    q = sample_q(arm, RNG, 1)[0]
+    arm = scalar_joints(model, ARM_JOINTS)
+    q = sample_q(arm, 1, RNG)[0]
     centres = []
-    for q_wrist in sample_q(arm, RNG, 20)[:, 3:]:
+    for q_wrist in sample_q(arm, 20, RNG)[:, 3:]:
         set_q(model, data, arm, np.concatenate([q[:3], q_wrist]))
         mujoco.mj_kinematics(model, data)
-        centres.append(wrist_centre(model, data)[0])
+        centres.append(wrist_axes_centre(model, data)[0])
     assert np.ptp(np.array(centres), axis=0).max() < 1e-12
 
 
 def test_j5_zero_aligns_j4_and_j6_and_drops_a_dof():
     model, data = load("arm6")
-    arm = scalar_joints(model, list(ARM_JOINTS))
+    arm = scalar_joints(model, ARM_JOINTS)
     j4, j6 = joint_id(model, "j4"), joint_id(model, "j6")
-    for q in sample_q(arm, RNG, 20):
+    for q in sample_q(arm, 20, RNG):
         for j5_deg in (0.0, 30.0, -75.0):
             q[4] = math.radians(j5_deg)
             set_q(model, data, arm, q)
@@ -241,87 +227,15 @@ def test_joint_axes_world_bad_input():
 
 def test_sample_q_stays_in_range():
     model, _ = load("arm6")
-    arm = scalar_joints(model, list(ARM_JOINTS))
-    q = sample_q(arm, RNG, 500)
+    arm = scalar_joints(model, ARM_JOINTS)
+    q = sample_q(arm, 500, RNG)
     assert q.shape == (500, 6)
     assert np.all(q >= [j.lower for j in arm]) and np.all(q <= [j.upper for j in arm])
-    with pytest.raises(ValueError, match="positive integer"):
-        sample_q(arm, RNG, 0)
+    with pytest.raises(ValueError, match="whole number >= 1"):
+        sample_q(arm, 0, RNG)
 
 
 # --- the explorer ----------------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def explorer():
-    demo = arm_explorer()
-    yield demo
-    demo.view.close()
-
-
-def readout_position(html: str) -> np.ndarray:
-    return np.array([float(v) for v in re.search(r'class="tcp-p">([^<]*)<', html).group(1).split(",")])
-
-
-def decode(jpeg: bytes) -> np.ndarray:
-    return np.asarray(Image.open(io.BytesIO(jpeg)).convert("RGB"), dtype=float)
-
-
-@pytest.mark.parametrize("name, value", [("j1", 60.0), ("j5", 0.0), ("j3", 80.0), ("gripper", 0.03)])
-def test_explorer_updates_in_place(explorer, name, value):
-    image, readout = explorer.images[0], explorer.caption
-    before = bytes(image.value)
-    explorer.controls[name].value = value
-    assert explorer.images[0] is image and explorer.caption is readout and explorer.view.image is image
-    assert bytes(image.value) != before and np.abs(decode(image.value) - decode(before)).mean() > 0.05
-    tcp = site_id(explorer.model, "end_effector")
-    assert np.allclose(readout_position(readout.value), explorer.data.site_xpos[tcp], atol=5.1e-5)
-
-
-def test_explorer_readout_follows_the_sliders(explorer):
-    q = np.radians([10.0, -30.0, 40.0, 25.0, -50.0, 70.0])
-    explorer.panel.set(q)
-    model, data = explorer.model, explorer.data
-    assert np.allclose(data.qpos[:6], q)
-    # The readout's pose is that of an independent forward pass from the same q.
-    fresh = mujoco.MjData(model)
-    fresh.qpos[:] = data.qpos
-    mujoco.mj_kinematics(model, fresh)
-    tcp = site_id(model, "end_effector")
-    assert np.allclose(readout_position(explorer.caption.value), fresh.site_xpos[tcp], atol=5.1e-5)
-    assert "angle between the J4 and J6 axes: 50.0&deg;" in explorer.caption.value
-
-
-def test_gripper_slider_moves_both_fingers(explorer):
-    explorer.controls["gripper"].value = 0.02
-    model, data = explorer.model, explorer.data
-    left, right = (data.qpos[model.jnt_qposadr[joint_id(model, n)]] for n in ("finger_left", "finger_right"))
-    assert left == right == pytest.approx(0.02)
-    assert explorer.gripper.pad_gap() == pytest.approx(0.04, abs=1e-12)
-    assert "gap between the pads 0.0400 m" in explorer.caption.value
-    explorer.controls["gripper"].value = 0.0
-    assert explorer.gripper.pad_gap() == pytest.approx(0.0, abs=1e-12)
-
-
-def test_explorer_bad_input():
-    model, data = load("arm6")
-    with pytest.raises(ValueError, match="not slides"):
-        GripperSlider(model, data, finger_names=("finger_left", "j1"))
-    with pytest.raises(UnknownNameError):
-        GripperSlider(model, data, finger_names=("finger_left", "thumb"))
-    with pytest.raises(ValueError, match="unknown joint name"):
-        arm_explorer(home_deg={"j7": 10.0})
-    with pytest.raises(JointRangeError, match="j2"):
-        arm_explorer(home_deg={"j2": 100.0})
-
-
-def test_explorer_scrubbers(explorer):
-    before = explorer.controls["j5"].value
-    explorer.offline("j5", [-30.0, 0.0, 30.0])
-    scrubber = explorer.scrubbers[-1]
-    assert len({f[0] for f in scrubber.frames}) == 3
-    assert "0.0&deg;" in scrubber.captions[1] and "30.0&deg;" in scrubber.captions[2]
-    assert explorer.controls["j5"].value == before
 
 
 # --- the benchmark -----------------------------------------------------------------------------

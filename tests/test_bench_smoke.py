@@ -119,15 +119,62 @@ def test_peer_rows(report, peer):
         assert rows(fk, "Python loop over ikpy `Chain.forward_kinematics` (numpy backend)")[0][1] != "not installed"
 
 
-def test_goals_are_reported_as_ratios(report):
-    goals = section(report, "Goals of issue 7, measured")
-    assert "analytic at least 100x faster per pose" in goals
+def test_goals_are_measured_and_their_verdicts_follow_from_the_numbers(report):
+    goals = section(report, "Goals, measured")
+    verdict_of = {"yes": True, "**no**": False, "—": None}
     for mode in ("position", "pose"):
-        assert f"armbook iterative ({mode}) at least as successful as ikpy" in goals
-        assert f"armbook iterative ({mode}) faster per solve than dm_control" in goals
-        assert f"armbook iterative ({mode}) faster per solve than mink" in goals
+        part = []
+        for peer in PEERS:
+            found = rows(goals, f"armbook iterative ({mode}): success rate at least as high as {peer}'s")
+            assert len(found) == 1, (mode, peer, goals)
+            part.append(found[0])
+            rates = re.fullmatch(r"(\d+\.\d) % vs (\d+\.\d) %", found[0][1])
+            if rates:  # same number of targets for both, so equal rounded rates are equal rates
+                assert verdict_of[found[0][2]] == (float(rates[1]) >= float(rates[2])), found[0]
+        for peer in ("dm_control", "mink"):
+            found = rows(goals, f"armbook iterative ({mode}): faster per solve than {peer}")
+            assert len(found) == 1, (mode, peer, goals)
+            part.append(found[0])
+            ms = re.match(r"median (\d+\.\d+) ms vs (\d+\.\d+) ms", found[0][1])
+            if ms and ms[1] != ms[2]:
+                assert verdict_of[found[0][2]] == (float(ms[1]) < float(ms[2])), found[0]
+        both = rows(goals, f"**armbook iterative ({mode}): faster per solve than dm_control and mink at a success "
+                           "rate at least as high as every peer's**")
+        assert len(both) == 1, goals
+        parts = [verdict_of[cells[2]] for cells in part]
+        expected = False if False in parts else (None if None in parts else True)
+        assert verdict_of[both[0][2]] == expected, (both, part)
+    analytic = rows(goals, "armbook analytic at least 100x faster per pose than the fastest iterative peer")
+    assert len(analytic) == 1, goals
+    assert "armbook iterative" not in analytic[0][1], "the analytic goal is against the iterative peers only"
+    ratio = re.search(r": (\d+(?:\.\d+)?)x \(", analytic[0][1])
+    if ratio and float(ratio[1]) != 100.0:
+        assert verdict_of[analytic[0][2]] == (float(ratio[1]) >= 100), analytic
     verdicts = re.findall(r"\| (yes|\*\*no\*\*|—) \|$", goals, flags=re.M)
-    assert len(verdicts) == 11, goals
+    assert len(verdicts) == 13, goals
+
+
+def test_the_report_measures_and_does_not_narrate(report):
+    for removed in ("In words", "what-if", "What the profiles point at", "Two were found", "patched"):
+        assert removed.lower() not in report.lower(), f"{removed!r} is back in the report"
+
+
+def test_profiles_count_calls(report):
+    block = section(report, "Where armbook's solve time goes (cProfile)")
+    profiles = re.split(r"^\*\*", block, flags=re.M)[1:]
+    assert len(profiles) == 3, block
+    for text in profiles:
+        n = int(re.search(r"\*\*, (\d+) calls under cProfile", text)[1])
+        table = re.findall(r"^\| `.+` \(.+\) \| ([\d,]+) \| (\d+\.\d) \| [\d.]+ % \| [\d.]+ % \|$", text, flags=re.M)
+        assert len(table) >= 2, text
+        for calls, per_call in table:  # "calls per profiled call" is computed from the calls
+            assert per_call == f"{int(calls.replace(',', '')) / n:.1f}", (calls, per_call, n)
+
+
+def test_no_benchmark_patches_armbook(repo):
+    patching = re.compile(r"\bsetattr\(|unittest\.mock|monkeypatch|^\s*armbook(\.\w+)+\s*=[^=]", flags=re.M)
+    for path in sorted((repo / "benchmarks").glob("*.py")):
+        assert not patching.search(path.read_text()), f"{path.name} patches something at run time"
 
 
 def test_fk_rows_agree_with_mujoco(report):

@@ -6,9 +6,11 @@ import numpy as np
 import pytest
 
 from armbook.dh import DHRow, DHTable, dh_frames_world, dh_table_from_model, dh_transform, fk_dh, fk_dh_world
-from armbook.exercises_fk import EXERCISE_2, check_exercise_2
-from armbook.fk import KinematicChain, fk_2link, fk_mujoco
-from armbook.frames import make_transform, rot_x, rot_z
+from armbook.exercises.ch03_forward_kinematics import EXERCISE_1, check_exercise_1
+from armbook.fk import KinematicChain, fk_mujoco
+from armbook.planar import fk_2link
+from armbook.frames import make_transform
+from armbook.so3 import rot_x, rot_z
 from armbook.joints import JointRangeError
 from armbook.models import load
 
@@ -167,9 +169,9 @@ def test_unknown_site_raises():
 
 
 def test_exercise_2_right_answers():
-    truth = fk_2link(np.radians(EXERCISE_2["q_deg"]), EXERCISE_2["L1"], EXERCISE_2["L2"])
+    truth = fk_2link(np.radians(EXERCISE_1["q_deg"]), EXERCISE_1["L1"], EXERCISE_1["L2"])
     for answer in (truth, truth.round(4), truth.round(3), (0.2897, 0.5019)):  # the last: rounded parts added
-        feedback = check_exercise_2(answer)
+        feedback = check_exercise_1(answer)
         assert feedback.all_correct, str(feedback)
         assert "(0.2121, 0.2121)" in str(feedback) and "(0.0776, 0.2898)" in str(feedback)
 
@@ -184,7 +186,7 @@ def test_exercise_2_right_answers():
     ((0.1, 0.1), ["none of the usual slips"]),
 ])
 def test_exercise_2_wrong_answers_say_why(answer, words):
-    feedback = check_exercise_2(answer)
+    feedback = check_exercise_1(answer)
     assert not feedback.all_correct
     text = str(feedback)
     assert "WRONG" in text and "(0.2898, 0.5019)" in text
@@ -193,16 +195,16 @@ def test_exercise_2_wrong_answers_say_why(answer, words):
 
 
 def test_exercise_2_tolerance():
-    assert not check_exercise_2((0.2898 + 0.002, 0.5019)).all_correct
-    assert check_exercise_2((0.2898 + 0.002, 0.5019), tol=0.005).all_correct
+    assert not check_exercise_1((0.2898 + 0.002, 0.5019)).all_correct
+    assert check_exercise_1((0.2898 + 0.002, 0.5019), tol=0.005).all_correct
 
 
 @pytest.mark.parametrize("bad", [(0.29,), (0.29, 0.5, 0.0), (float("nan"), 0.5), "0.29, 0.50"])
 def test_exercise_2_bad_answers_raise(bad):
     with pytest.raises((ValueError, TypeError)):
-        check_exercise_2(bad)
+        check_exercise_1(bad)
 
 
 def test_exercise_2_bad_tolerance_raises():
     with pytest.raises(ValueError, match="tol"):
-        check_exercise_2((0.29, 0.5), tol=0.0)
+        check_exercise_1((0.29, 0.5), tol=0.0)

@@ -104,7 +104,7 @@ def test_bad_input(arm6):
         chain.fk_batch(np.zeros((4, 5)))
     with pytest.raises(ValueError, match="NaN"):
         chain.fk_batch(np.full((2, 6), math.nan))
-    with pytest.raises(ValueError, match="at least 1"):
+    with pytest.raises(ValueError, match="whole number >= 1"):
         chain.sample_q(0, RNG)
     model, _, _ = arm6
     with pytest.raises(UnknownNameError, match="tool_tip"):

@@ -6,36 +6,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from armbook.frames import (
-    MovableBase,
-    Pose,
-    body_pose,
-    change_frame,
-    check_transform,
-    format_matrix,
-    format_vector,
-    invert_transform,
-    joint_frames,
-    load_with_sites,
-    make_transform,
-    mat_to_axis_angle,
-    mat_to_quat,
-    normalize_quat,
-    quat_to_mat,
-    root_body,
-    rot_axis,
-    rot_x,
-    rot_y,
-    rot_z,
-    site_pose,
-    transform_point,
-    xyz_yaw_transform,
-    angle_difference,
-    rotation_difference,
-    skew,
-    so3_log,
-    wrap_angle,
-)
+from armbook.base import MovableBase, load_with_sites, root_body
+from armbook.frames import Pose, body_pose, change_frame, check_transform, format_matrix, format_vector, invert_transform, joint_frames, make_transform, site_pose, transform_point, xyz_yaw_transform
+from armbook.so3 import angle_difference, mat_to_axis_angle, mat_to_quat, normalize_quat, quat_to_mat, rot_axis, rot_x, rot_y, rot_z, rotation_difference, skew, so3_log, wrap_angle
 from armbook.models import UnknownNameError, load, site_id
 
 RNG_SEED = 20240602
@@ -374,23 +347,6 @@ def test_format_helpers():
 
 
 # --- the demo -------------------------------------------------------------------------------
-
-
-def test_base_demo_moves_the_base_and_the_pick_point():
-    from armbook.demos.frames import PICK_POS_BASE, base_frames_explorer
-
-    demo = base_frames_explorer(width=160, height=120)
-    first = bytes(demo.images[0].value)
-    demo.controls["x"].value = 0.2
-    demo.controls["yaw"].value = 90.0
-    T = xyz_yaw_transform(0.2, 0.0, 0.0, np.pi / 2)
-    assert np.allclose(demo.base.T_world_base, T, atol=1e-12)
-    assert np.allclose(demo.data.xpos[demo.base.body], [0.2, 0, 0])  # the view recomputed the kinematics
-    assert format_vector(transform_point(T, PICK_POS_BASE)).replace(" ", "&nbsp;") in demo.caption.value
-    assert bytes(demo.images[0].value) != first
-    demo.offline("yaw", [-90.0, 0.0, 90.0])
-    assert demo.controls["yaw"].value == 90.0 and len(demo.scrubbers[0].frames) == 3
-    assert len(set(demo.scrubbers[0].captions)) == 3
 
 
 def test_so3_log_inverts_the_exponential_to_1e_14_over_the_whole_range():

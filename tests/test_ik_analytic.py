@@ -8,15 +8,10 @@ import numpy as np
 import pytest
 
 from armbook.fk import fk_mujoco
-from armbook.frames import angle_difference
-from armbook.ik_analytic import (
-    SphericalWristIK,
-    analytic_ik,
-    landing_study,
-    motion_cost,
-    select_solution,
-    solution_counts,
-)
+from armbook.so3 import angle_difference
+from armbook.ik_analytic import SphericalWristIK, analytic_ik
+from armbook.ik_choice import motion_cost, select_solution
+from armbook.studies.ch08_inverse_kinematics import landing_study, solution_counts
 from armbook.joints import JointRangeError, check_q
 from armbook.models import UnknownNameError, body_id, load, load_model
 

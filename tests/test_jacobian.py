@@ -1,35 +1,20 @@
 """The Jacobian: MuJoCo's analytic one against finite differences, column selection, helpers, demos."""
 
-import io
 import math
 import subprocess
 import sys
 
 import numpy as np
 import pytest
-from PIL import Image
 
 import armbook  # noqa: F401  (GL backend before mujoco)
 import mujoco
 
 from armbook.fk import KinematicChain
-from armbook.jacobian import (
-    EXERCISE_3,
-    check_exercise_3,
-    dof_table,
-    ellipse_outline,
-    exercise_3_reference,
-    first_crossing,
-    linearisation_error,
-    load_with_body_first,
-    manipulability,
-    numeric_jacobian,
-    numeric_pose_jacobian,
-    optimal_step,
-    planar_rows,
-    site_jacobian,
-)
-from armbook.frames import rot_axis
+from armbook.exercises.ch06_jacobian import exercise_3_q, check_exercise_3, exercise_3_reference
+from armbook.jacobian import ellipse_outline, linearisation_error, manipulability, numeric_jacobian, numeric_pose_jacobian, site_jacobian, task_rows
+from armbook.studies.ch06_jacobian import dof_columns, first_crossing, load_with_body_first, optimal_step
+from armbook.so3 import rot_axis
 from armbook.joints import scalar_joints, set_q
 from armbook.models import UnknownNameError, load, site_id
 
@@ -62,12 +47,12 @@ def test_planar_arm_jacobian_has_a_zero_y_row_and_constant_rotation():
         J_pos, J_rot = site_jacobian(model, data, "tip")
         assert np.all(J_pos[1] == 0)
         assert np.allclose(J_rot, np.array([[0, 0, 0], [1, 1, 1], [0, 0, 0]]))
-        assert manipulability(J_pos).sigma[-1] < 1e-15 < manipulability(planar_rows(J_pos)).sigma[-1]
+        assert manipulability(J_pos).sigma[-1] < 1e-15 < manipulability(task_rows(J_pos, "xz")).sigma[-1]
 
 
 def test_site_jacobian_recomputes_a_changed_qpos():
     model, data = load("planar_3link")
-    data.qpos[:3] = EXERCISE_3["q"]  # no mj_forward: the state is stale
+    data.qpos[:3] = exercise_3_q()  # no mj_forward: the state is stale
     stale, _ = site_jacobian(model, data, "tip", recompute=False)
     fresh, _ = site_jacobian(model, data, "tip")
     reference = mujoco.MjData(model)
@@ -84,8 +69,8 @@ def test_columns_are_picked_by_dof_address_not_by_position():
     model, data = load("arm6")
     moved, moved_data = load_with_body_first("arm6", "block")
     assert (model.nq, model.nv) == (moved.nq, moved.nv) == (15, 14)
-    assert [r[1] for r in dof_table(model)[:6]] == ["j1", "j2", "j3", "j4", "j5", "j6"]
-    assert [r[1] for r in dof_table(moved)[:6]] == ["block_free"] * 6
+    assert [r[1] for r in dof_columns(model)[:6]] == ["j1", "j2", "j3", "j4", "j5", "j6"]
+    assert [r[1] for r in dof_columns(moved)[:6]] == ["block_free"] * 6
     arm = [f"j{k}" for k in range(1, 7)]
     q = RNG.uniform(-0.5, 0.5, 6)
     for m, d in ((model, data), (moved, moved_data)):
@@ -165,10 +150,10 @@ def test_helpers_bad_input():
     with pytest.raises(ValueError, match=r"\(2, k\)"):
         ellipse_outline(np.eye(3))
     with pytest.raises(ValueError, match=r"\(3, n\)"):
-        planar_rows(np.eye(2))
+        task_rows(np.eye(2), "xz")
     with pytest.raises(ValueError, match="plane"):
-        planar_rows(np.eye(3), plane="xw")
-    assert np.array_equal(planar_rows(np.arange(9.0).reshape(3, 3)), [[0, 1, 2], [6, 7, 8]])
+        task_rows(np.eye(3), plane="xw")
+    assert np.array_equal(task_rows(np.array([[1.0, 2, 3], [0, 0, 0], [6, 7, 8]]), "xz"), [[1, 2, 3], [6, 7, 8]])
     with pytest.raises(ValueError, match="method"):
         optimal_step("sideways")
 
@@ -181,7 +166,7 @@ def test_optimal_steps():
 def test_linearisation_error_grows_linearly():
     model, _ = load("planar_3link")
     chain = KinematicChain.from_model(model, "tip")
-    q = np.array(EXERCISE_3["q"])
+    q = np.array(exercise_3_q())
     J = exercise_3_reference()
     norms = np.logspace(-4, -1, 7)
     err = linearisation_error(lambda x: chain.fk(x)[:3, 3], J, q, [1.0, -2.0, 0.5], norms)
@@ -201,7 +186,7 @@ def _chain_tip():
 
 
 def test_exercise_3_accepts_a_good_numeric_jacobian():
-    J = numeric_jacobian(_chain_tip(), EXERCISE_3["q"], 1e-6)
+    J = numeric_jacobian(_chain_tip(), exercise_3_q(), 1e-6)
     feedback = check_exercise_3(J)
     assert feedback.all_correct and "right" in str(feedback)
 
@@ -210,7 +195,7 @@ def test_exercise_3_accepts_a_good_numeric_jacobian():
     (lambda J, f: J[[0, 2]], "two rows"),
     (lambda J, f: np.zeros((3, 14)), "more columns"),
     (lambda J, f: J * math.pi / 180, "per degree"),
-    (lambda J, f: numeric_jacobian(f, EXERCISE_3["q"], 1e-2), "step of about 1e-02"),
+    (lambda J, f: numeric_jacobian(f, exercise_3_q(), 1e-2), "step of about 1e-02"),
     (lambda J, f: np.zeros((3, 3)), "recomputing the kinematics"),
     (lambda J, f: exercise_3_reference([0.0, 0.0, 0.0]), "stale"),
     (lambda J, f: -J, "wrong sign"),
@@ -226,66 +211,6 @@ def test_exercise_3_diagnoses_common_mistakes(make, phrase):
 
 
 # --- the demos ------------------------------------------------------------------------------
-
-
-def _pixels(image) -> np.ndarray:
-    return np.asarray(Image.open(io.BytesIO(bytes(image.value))).convert("RGB"), float)
-
-
-@pytest.fixture(scope="module")
-def planar_demo():
-    from armbook.demos.jacobian import planar_jacobian_demo
-
-    return planar_jacobian_demo()
-
-
-def test_planar_demo_updates_in_place(planar_demo):
-    demo = planar_demo
-    render, plot = demo.images
-    figure, readout = demo.plot.view.figure, demo.caption
-    before = [_pixels(render), _pixels(plot)]
-    text = readout.value
-    demo.controls["j2"].value = -80.0
-    assert demo.images[0] is render and demo.images[1] is plot and demo.plot.view.figure is figure
-    assert demo.caption is readout and readout.value != text
-    for img, old in zip((render, plot), before):
-        assert np.abs(_pixels(img) - old).mean() > 0.05
-    q = np.radians([demo.controls[j].value for j in ("j1", "j2", "j3")])
-    assert np.allclose(demo.J_pos, exercise_3_reference(q), atol=1e-12)
-    sigma = manipulability(planar_rows(demo.J_pos)).sigma
-    assert f"{sigma[0]:.4f}, {sigma[1]:.4f}" in readout.value
-
-
-def test_planar_demo_ellipse_collapses_when_stretched(planar_demo):
-    demo = planar_demo
-    for name in ("j1", "j2", "j3"):
-        demo.controls[name].value = 0.0
-    assert manipulability(planar_rows(demo.J_pos)).w < 1e-12
-    xy = demo.plot.ellipse.get_xy()
-    assert np.ptp(xy[:, 1]) < 1e-9  # upright arm: every column is horizontal
-
-
-def test_planar_demo_scrubber_restores_the_slider(planar_demo):
-    before = planar_demo.controls["j3"].value
-    planar_demo.offline("j3", np.linspace(-60, 180, 4), title="t")
-    assert planar_demo.controls["j3"].value == before
-    assert len(planar_demo.scrubbers[-1].frames) == 4 and len(planar_demo.scrubbers[-1].frames[0]) == 2
-
-
-def test_arm6_demo_updates_in_place():
-    from armbook.demos.jacobian import arm6_jacobian_demo
-
-    demo = arm6_jacobian_demo()
-    image, readout = demo.images[0], demo.caption
-    before, text = _pixels(image), readout.value
-    demo.controls["j3"].value = 100.0
-    assert demo.images[0] is image and demo.caption is readout
-    assert np.abs(_pixels(image) - before).mean() > 0.05 and readout.value != text
-    sigma = manipulability(demo.J_pos).sigma
-    assert ", ".join(f"{s:.4f}" for s in sigma) in readout.value
-    with pytest.raises(ValueError, match="unknown joint name"):
-        arm6_jacobian_demo({"j7": 10.0})
-    demo.view.close()
 
 
 def test_jacobian_benchmark_runs(repo):

@@ -8,27 +8,9 @@ import pytest
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver, solve_ik
 from armbook.models import load
-from armbook.redundancy import (
-    CENTRE_GAIN,
-    PositionTask,
-    RecordingStep,
-    bias_study,
-    degree_of_redundancy,
-    dls_only,
-    joint_centres,
-    joint_centring_bias,
-    limit_margin,
-    limit_margins,
-    naive_bias,
-    naive_bias_step,
-    naive_equilibrium_error,
-    nullspace_projector,
-    projected_bias,
-    projected_bias_step,
-    self_motion_step,
-    summarise,
-    task_rank,
-)
+from armbook.redundancy import CENTRE_GAIN, RecordingStep, degree_of_redundancy, dls_only, joint_centres, joint_centring_bias, limit_margin, limit_margins, naive_bias, naive_bias_step, naive_equilibrium_error, nullspace_projector, projected_bias, projected_bias_step, self_motion_step, task_rank
+from armbook.self_motion import SelfMotion
+from armbook.studies.ch09_redundancy import bias_study, summarise
 from armbook.singularity import dls_step
 
 LAM = 0.02
@@ -37,13 +19,13 @@ LAM = 0.02
 @pytest.fixture(scope="module")
 def arm():
     model, _ = load("arm6")
-    return model, KinematicChain.from_model(model, "end_effector"), PositionTask(model, "end_effector")
+    return model, KinematicChain.from_model(model, "end_effector"), SelfMotion(model, "end_effector")
 
 
 @pytest.fixture(scope="module")
 def planar():
     model, _ = load("planar_3link")
-    return model, KinematicChain.from_model(model, "tip"), PositionTask(model, "tip", plane="xz")
+    return model, KinematicChain.from_model(model, "tip"), SelfMotion(model, "tip", plane="xz")
 
 
 def random_jacobians(rng, count=200):
@@ -356,6 +338,6 @@ def test_bad_input_is_rejected(arm):
     with pytest.raises(ValueError, match="h must be"):
         task.path(np.zeros(6), np.eye(6)[0], h=0.0)
     with pytest.raises(ValueError, match="plane"):
-        PositionTask(task.model, "end_effector", plane="xq")
+        SelfMotion(task.model, "end_effector", plane="xq")
     with pytest.raises(ValueError, match="shape"):
         task.tip(np.zeros(3))

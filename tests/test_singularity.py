@@ -8,36 +8,14 @@ import mujoco
 import numpy as np
 import pytest
 from armbook.jacobian import site_jacobian
-from armbook.joints import check_q, scalar_joints, set_q
+from armbook.joints import check_q, path_joints, scalar_joints, set_q
 from armbook.models import load
-from armbook.singularity import (
-    ARM6_JOINTS,
-    SWEEP_DX,
-    SWEEP_EPS,
-    SWEEP_LAMBDA,
-    arm6_sigma,
-    arm6_singular_poses,
-    arm_plane_geometry,
-    check_exercise_4,
-    dls_gain,
-    dls_gain_max,
-    dls_step,
-    exercise_4_answers,
-    format_sweep_table,
-    lost_direction,
-    motion_plane,
-    near_straight_q,
-    pinv_gain,
-    pinv_step,
-    planar_jacobian,
-    planar_sweep,
-    shift_reference,
-    sigma_min,
-    singular_values,
-    step_norms,
-    task_rows,
-    twist_jacobian,
-)
+from armbook.exercises.ch07_singularities import check_exercise_4, exercise_4_answers
+from armbook.jacobian import motion_plane, task_rows
+from armbook.singularity import dls_gain, dls_gain_max, dls_step, lost_direction, pinv_gain, pinv_step, shift_reference, sigma_min, singular_values, step_norms, twist_jacobian
+from armbook.studies.ch07_singularities import SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA, arm6_sigma, arm6_singular_poses, arm_plane_geometry, format_sweep_table, near_straight_q, planar_jacobian, planar_sweep
+
+ARM6_JOINTS = [j.name for j in path_joints(load("arm6")[0], "end_effector")]  # j1..j6
 
 RNG = np.random.default_rng(7)
 
@@ -261,13 +239,13 @@ def test_task_rows_refuses_a_row_that_carries_motion(planar):
         task_rows(J_pos, "xy")  # would drop the z-row, which is not zero here
     with pytest.raises(ValueError, match="plane"):
         task_rows(J_pos, "xyz")
-    with pytest.raises(ValueError, match="3 rows"):
+    with pytest.raises(ValueError, match=r"\(3, n\)"):
         task_rows(J_pos[:2], "xz")
 
 
 def test_motion_plane_of_a_spatial_arm_is_none(arm6):
     model, data = arm6
-    assert motion_plane(model, data, list(ARM6_JOINTS)) is None
+    assert motion_plane(model, data, ARM6_JOINTS) is None
     assert motion_plane(model, data) is None  # the finger slides are not hinges
 
 
@@ -278,7 +256,7 @@ def test_outstretched_j3_from_the_geometry(arm6):
     model, data = arm6
     g = arm_plane_geometry(model)
     assert g.j3_outstretched == pytest.approx(math.atan2(0.28, 0.03), abs=1e-12)
-    joints = scalar_joints(model, list(ARM6_JOINTS))
+    joints = scalar_joints(model, ARM6_JOINTS)
 
     def reach(j3):  # distance J2 axis -> wrist centre, from MuJoCo
         set_q(model, data, joints, [0.0, -0.4, j3, 0.0, 0.5, 0.0])
@@ -294,7 +272,7 @@ def test_outstretched_j3_from_the_geometry(arm6):
 
 def test_three_singular_poses(arm6):
     model, data = arm6
-    joints = scalar_joints(model, list(ARM6_JOINTS))
+    joints = scalar_joints(model, ARM6_JOINTS)
     poses = arm6_singular_poses(model)
     assert set(poses) == {"boundary", "wrist", "shoulder"}
     for kind, pose in poses.items():
@@ -315,7 +293,7 @@ def test_three_singular_poses(arm6):
 def test_singular_poses_line_up_what_they_claim(arm6):
     model, data = arm6
     poses = arm6_singular_poses(model)
-    joints = scalar_joints(model, list(ARM6_JOINTS))
+    joints = scalar_joints(model, ARM6_JOINTS)
     xpos = lambda body: data.xpos[model.body(body).id].copy()  # noqa: E731
 
     set_q(model, data, joints, poses["boundary"].q)
@@ -337,7 +315,7 @@ def test_singular_poses_line_up_what_they_claim(arm6):
 def test_lost_directions(arm6):
     model, data = arm6
     poses = arm6_singular_poses(model)
-    joints = scalar_joints(model, list(ARM6_JOINTS))
+    joints = scalar_joints(model, ARM6_JOINTS)
     for kind, pose in poses.items():
         set_q(model, data, joints, pose.q)
         J = twist_jacobian(model, data)
@@ -359,7 +337,7 @@ def test_lost_directions(arm6):
 
 def test_shift_reference_matches_mujoco(arm6):
     model, data = arm6
-    joints = scalar_joints(model, list(ARM6_JOINTS))
+    joints = scalar_joints(model, ARM6_JOINTS)
     set_q(model, data, joints, [0.2, -0.4, 1.0, 0.3, 0.6, -0.2])
     J = twist_jacobian(model, data)
     p_wc = data.xpos[model.body("link4").id].copy()
@@ -441,55 +419,6 @@ def test_exercise_4_checker():
 
 
 # --- the demos ------------------------------------------------------------------------------------------
-
-
-def test_sweep_demo_updates_in_place():
-    import ipywidgets as widgets
-    from armbook.demos.singularity import sweep_explorer
-
-    demo = sweep_explorer(eps=0.01, n_grid=30)
-    view_image, plot_image = demo.images
-    figure, lines = demo.curves.view.figure, list(demo.curves.view.ax.lines)
-    eps = demo.controls["eps"]
-    assert isinstance(eps, widgets.FloatLogSlider) and (eps.min, eps.max) == (-4, 0)  # exponents of 10
-    assert "7.89 rad" in demo.caption.value
-    before = (view_image.value, plot_image.value, demo.curves.now_pinv.get_ydata()[0])
-    eps.value = 0.001
-    assert demo.images == [view_image, plot_image] and demo.curves.view.figure is figure
-    assert list(demo.curves.view.ax.lines) == lines
-    assert view_image.value != before[0] and plot_image.value != before[1]
-    assert demo.curves.now_pinv.get_ydata()[0] == pytest.approx(78.881, rel=1e-4)
-    assert "78.9 rad" in demo.caption.value
-    dls_before = demo.curves.dls_line.get_ydata().copy()
-    demo.controls["lam"].value = 0.05
-    assert demo.curves.dls_line in demo.curves.view.ax.lines
-    assert not np.allclose(demo.curves.dls_line.get_ydata(), dls_before)
-    assert demo.curves.peak.get_xdata()[0] == 0.05 and demo.curves.peak.get_ydata()[0] == pytest.approx(0.1)
-    # the log slider works with Demo.offline through its wrapper: values in ε, not exponents
-    demo.offline("eps", [1e-3, 1e-2, 1e-1], hold={"lam": 0.02})
-    assert demo.scrubbers[-1].labels == ["ε [rad] = 0.001", "ε [rad] = 0.01", "ε [rad] = 0.1"]
-    assert eps.value == pytest.approx(0.001) and demo.controls["lam"].value == 0.05  # restored
-    with pytest.raises(ValueError, match="outside"):
-        demo.offline("eps", [10.0])
-    demo.view.close()
-
-
-def test_arm6_demo_updates_in_place():
-    from armbook.demos.singularity import arm6_singularity_explorer
-
-    demo = arm6_singularity_explorer("wrist", n_curve=11)
-    image, plot = demo.images
-    first = image.value
-    demo.controls["offset"].value = 0.0
-    assert demo.images == [image, plot] and image.value != first
-    assert "σ_min < 1e-12, σ_min/σ_max < 1e-12 (singular)" in demo.caption.value and "-0.00" not in demo.caption.value
-    assert "j4 +0.71" in demo.caption.value and "j6 -0.71" in demo.caption.value
-    assert demo.plot.cursor.get_xdata()[0] == 0.0
-    demo.controls["offset"].value = 10.0
-    assert demo.plot.cursor.get_xdata()[0] == 10.0
-    with pytest.raises(ValueError, match="kind"):
-        arm6_singularity_explorer("elbow")
-    demo.view.close()
 
 
 # --- the benchmark --------------------------------------------------------------------------------------

@@ -11,21 +11,16 @@ import numpy as np
 import pytest
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver, orientation_error, solve_ik
-from armbook.frames import angle_difference
-from armbook.ik_analytic import SphericalWristIK, select_solution
+from armbook.so3 import angle_difference
+from armbook.ik_analytic import SphericalWristIK
+from armbook.ik_choice import select_solution
 from armbook.jacobian import site_jacobian
 from armbook.joints import JointRangeError, check_q, set_q
 from armbook.models import UnknownNameError, load, site_id
-from armbook.plots import StaticFigure
-from armbook.singularity import near_straight_q, planar_jacobian, sigma_min
-from armbook.troubleshooting import (
-    NaiveRun,
-    chain_lengths,
-    distinct_configurations,
-    error_figure,
-    naive_ik,
-)
-from armbook.workspace import quick_distance_test
+from armbook.singularity import sigma_min
+from armbook.studies.ch07_singularities import near_straight_q, planar_jacobian
+from armbook.troubleshooting import NaiveRun, distinct_configurations, naive_ik
+from armbook.workspace import quick_distance_test, reach_bound
 
 Q_GOAL = np.radians([20.0, -35.0, 40.0, 10.0, -60.0, 15.0])
 
@@ -47,7 +42,8 @@ def planar():
 
 def test_row1_out_of_reach_jumps_and_the_screen_and_the_solver_say_so(arm6):
     model, data, _, chain = arm6
-    p_shoulder, lengths = chain_lengths(model, "end_effector", "j2")
+    bound = reach_bound(model, "end_effector")
+    p_shoulder, lengths = bound.p_world, bound.lengths
     target = p_shoulder + np.array([-0.9, 0.0, 0.0])
     run = naive_ik(model, data, target, site="end_effector", q0=np.zeros(6), step="pinv", iterations=20)
     # symptom: never close (the best any q can do is 0.9 m - reach), and joints jump by more than half a turn
@@ -61,42 +57,6 @@ def test_row1_out_of_reach_jumps_and_the_screen_and_the_solver_say_so(arm6):
     assert "beyond the reach" in result.message
     assert np.all(result.q >= chain.lower) and np.all(result.q <= chain.upper)
     assert result.residual == pytest.approx(0.9 - sum(lengths), abs=0.02)
-
-
-def test_chain_lengths_from_the_model(arm6, planar):
-    model, _, solver, _ = arm6
-    p_base, lengths = chain_lengths(model, "end_effector", "j2")
-    _, anchor, bound = solver.reach()  # the solver's own reading of the same chain
-    np.testing.assert_allclose(p_base, anchor, atol=1e-12)
-    assert sum(lengths) == pytest.approx(bound, abs=1e-12)
-    np.testing.assert_allclose(lengths, [0.26, math.hypot(0.28, 0.03), 0.115], atol=1e-12)  # from arm6.xml's comments
-    p_base, lengths = chain_lengths(planar[0], "tip", "j1")
-    np.testing.assert_allclose(p_base, 0.0, atol=1e-12)
-    np.testing.assert_allclose(lengths, [0.3, 0.3, 0.3], atol=1e-12)
-
-
-def test_chain_lengths_bound_holds_over_random_configurations(arm6):
-    model, _, _, chain = arm6
-    p_base, lengths = chain_lengths(model, "end_effector", "j2")
-    p = chain.fk_batch(chain.sample_q(2000, np.random.default_rng(5)))
-    assert np.linalg.norm(p - p_base, axis=1).max() <= sum(lengths) + 1e-12
-
-
-def test_chain_lengths_bad_input(arm6):
-    model = arm6[0]
-    with pytest.raises(UnknownNameError):
-        chain_lengths(model, "end_effector", "j9")
-    with pytest.raises(ValueError, match="not on the path"):
-        chain_lengths(model, "end_effector", "finger_left")
-    with pytest.raises(UnknownNameError):
-        chain_lengths(model, "no_such_site", "j2")
-    slider = mujoco.MjModel.from_xml_string("""
-        <mujoco><worldbody><body><joint name="rail" type="slide" axis="1 0 0" range="0 1"/>
-        <geom size="0.1"/><body pos="0 0 0.5"><joint name="j" axis="0 1 0"/><geom size="0.1"/>
-        <site name="tip" pos="0 0 0.3"/></body></body></worldbody></mujoco>""")
-    with pytest.raises(ValueError, match="slide"):
-        chain_lengths(slider, "tip", "rail")
-    assert chain_lengths(slider, "tip", "j")[1] == pytest.approx([0.3])
 
 
 # --- row 2: near a singularity ---------------------------------------------------------------------
@@ -159,29 +119,24 @@ def test_row4_position_only_gets_the_orientation_wrong_and_pose_mode_fixes_it(ar
 
 
 def _jac(model, data):
-    J_pos, J_rot = np.zeros((3, model.nv)), np.zeros((3, model.nv))
-    mujoco.mj_jacSite(model, data, J_pos, J_rot, site_id(model, "end_effector"))
-    return np.vstack([J_pos, J_rot])[:, :6]
+    return np.vstack(site_jacobian(model, data, "end_effector", recompute=False))
 
 
 def test_row5_stale_or_zero_jacobian_and_recomputing_fixes_it(arm6):
     model, _, solver, _ = arm6
     q_new = np.radians([10.0, -20.0, 30.0, 40.0, -50.0, 60.0])
-    _, used = load("arm6")
-    J_at_zero = _jac(model, used)
-    used.qpos[:6] = q_new
-    J_stale = _jac(model, used)
-    reference = mujoco.MjData(model)
-    reference.qpos[:6] = q_new
-    mujoco.mj_forward(model, reference)
-    J_true = _jac(model, reference)
-    assert np.array_equal(J_stale, J_at_zero)  # stale: exactly the old configuration's
-    assert np.abs(J_stale - J_true).max() > 0.1
-    fresh = mujoco.MjData(model)
-    fresh.qpos[:6] = q_new
-    assert not _jac(model, fresh).any()  # all zeros only on a brand-new MjData
-    for d in (used, fresh):
-        J = np.vstack(site_jacobian(model, d, "end_effector", solver.joints))
+    states = {"used": load("arm6")[1], "brand new": mujoco.MjData(model), "forwarded": mujoco.MjData(model)}
+    before = {name: _jac(model, d) for name, d in states.items()}
+    for d in states.values():
+        d.qpos[:6] = q_new
+    mujoco.mj_forward(model, states["forwarded"])
+    after = {name: _jac(model, d) for name, d in states.items()}
+    J_true = after["forwarded"]
+    assert np.array_equal(after["used"], before["used"])  # stale: exactly the old configuration's
+    assert np.abs(after["used"] - J_true).max() > 0.1
+    assert not after["brand new"].any()  # all zeros only on a brand-new MjData
+    for name in ("used", "brand new"):  # the library's site_jacobian recomputes first
+        J = np.vstack(site_jacobian(model, states[name], "end_effector", solver.joints))
         np.testing.assert_allclose(J, J_true, atol=1e-12)
 
 
@@ -285,13 +240,3 @@ def test_distinct_configurations_compares_modulo_two_pi():
         distinct_configurations(np.zeros((0, 3)))
     with pytest.raises(ValueError):
         distinct_configurations([a], tol=0.0)
-
-
-def test_error_figure_is_a_png_with_a_stable_text_form():
-    fig = error_figure({"panel A": {"x": [1.0, 0.1, 0.01]}, "panel B": {"y": [3, 2, 1]}}, tol=1e-3)
-    assert isinstance(fig, StaticFigure)
-    assert fig._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert repr(fig) == "<figure: panel A; panel B>"
-    assert len(fig.figure.axes) == 2
-    with pytest.raises(ValueError):
-        error_figure({})

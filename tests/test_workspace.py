@@ -2,12 +2,14 @@
 
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
-from armbook.fk import fk_2link, planar_chain_points
-from armbook.ik import ik_2link
-from armbook.workspace import annulus_radii, is_reachable_2link, quick_distance_test, raster_2link, reach_report
+from armbook.fk import KinematicChain
+from armbook.models import UnknownNameError, load_model
+from armbook.planar import fk_2link, ik_2link, planar_chain_points
+from armbook.workspace import annulus_radii, is_reachable_2link, quick_distance_test, raster_2link, reach_bound, reach_report
 
 RNG = np.random.default_rng(20261213)
 
@@ -119,3 +121,48 @@ def test_raster_covers_the_joint_box():
     assert path[0, 1] == pytest.approx(-math.pi) and path[-1, 1] == pytest.approx(math.pi)
     with pytest.raises(ValueError):
         raster_2link(1)
+
+
+# --- the reach bound of any arm -----------------------------------------------------------------
+
+
+def test_reach_bound_reads_the_shoulder_and_the_lengths_from_the_model():
+    model = load_model("arm6")
+    bound = reach_bound(model, "end_effector")
+    assert bound.joint == "j2"  # J2 lies on the J1 axis: the last anchor that stays put
+    np.testing.assert_allclose(bound.p_world, [0.0, 0.0, 0.32], atol=1e-12)
+    np.testing.assert_allclose(bound.lengths, [0.26, math.hypot(0.28, 0.03), 0.115], atol=1e-12)  # arm6.xml's offsets
+    assert bound.radius == pytest.approx(sum(bound.lengths))
+    planar = reach_bound(load_model("planar_3link"), "tip")
+    assert planar.joint == "j1"
+    np.testing.assert_allclose(planar.lengths, [0.3, 0.3, 0.3], atol=1e-12)
+
+
+def test_reach_bound_holds_over_random_configurations_and_is_nearly_reached():
+    model = load_model("arm6")
+    bound = reach_bound(model, "end_effector")
+    chain = KinematicChain.from_model(model, "end_effector")
+    r = np.linalg.norm(chain.fk_batch(chain.sample_q(5000, np.random.default_rng(5))) - bound.p_world, axis=1)
+    assert r.max() <= bound.radius + 1e-12
+    assert r.max() > 0.9 * bound.radius
+
+
+def test_reach_bound_quick_test_and_distance():
+    bound = reach_bound(load_model("arm6"))
+    far = bound.p_world + np.array([bound.radius + 0.01, 0.0, 0.0])
+    assert bound.distance(far) == pytest.approx(bound.radius + 0.01)
+    assert bound.quick_test(far).certainly_unreachable
+    assert not bound.quick_test(bound.p_world + 0.1).certainly_unreachable
+
+
+def test_reach_bound_counts_a_slide_travel_and_refuses_bad_input():
+    slider = mujoco.MjModel.from_xml_string("""
+        <mujoco><worldbody><body><joint name="rail" type="slide" axis="1 0 0" range="-0.2 1"/>
+        <geom size="0.1"/><body pos="0 0 0.5"><joint name="j" axis="0 1 0"/><geom size="0.1"/>
+        <site name="tip" pos="0 0 0.3"/></body></body></worldbody></mujoco>""")
+    bound = reach_bound(slider, "tip")
+    assert bound.joint == "rail" and sorted(bound.lengths) == pytest.approx([0.3, 0.5, 1.0])
+    with pytest.raises(UnknownNameError):
+        reach_bound(load_model("arm6"), "no_such_site")
+    with pytest.raises(TypeError, match="MjModel"):
+        reach_bound("arm6")

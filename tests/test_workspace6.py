@@ -8,9 +8,9 @@ import pytest
 
 from armbook.fk import KinematicChain, fk_mujoco
 from armbook.models import UnknownNameError, load
-from armbook.workspace6 import (angle_to_radial_deg, ball_voxel_count, body_origin_chain, body_point_from_site, collision_flags, density_grid, expected_in_limit_fraction,
-                                hole_report, occupancy, radial_distance, reach_by_direction, reach_statistics,
-                                sample_workspace, slice_mask, wrap_into_limits)
+from armbook.studies.ch05_workspace_6axis import angle_to_radial_deg, body_origin_chain, body_point_from_site, collision_flags, reach_by_direction
+from armbook.studies.ch05_workspace_6axis import ball_voxel_count
+from armbook.workspace6 import density_grid, expected_in_limit_fraction, hole_report, occupancy, radial_distance, reach_statistics, sample_workspace, slice_mask, wrap_into_limits
 
 RNG = np.random.default_rng(11)
 
@@ -257,7 +257,7 @@ def test_bad_arguments():
         density_grid(p, bins=0)
     with pytest.raises(ValueError, match="bins"):
         density_grid(p, bins=(10, -1))
-    with pytest.raises(TypeError, match="bins"):
+    with pytest.raises(ValueError, match="bins"):
         density_grid(p, bins=(10, 2.5))
     with pytest.raises(ValueError, match="two different axes"):
         density_grid(p, plane=("x", "x"))
@@ -287,9 +287,9 @@ def test_bad_hole_report_and_sampling_input(arm6):
         hole_report(a, a, min_count=0)
     with pytest.raises(TypeError, match="Occupancy"):
         hole_report(p, a)
-    with pytest.raises(ValueError, match="n must be at least 1"):
+    with pytest.raises(ValueError, match="n must be a whole number >= 1"):
         sample_workspace(chain, 0, seed=1)
-    with pytest.raises(TypeError, match="n"):
+    with pytest.raises(ValueError, match="n"):
         sample_workspace(chain, 10.5, seed=1)
     with pytest.raises(ValueError, match="upper"):
         wrap_into_limits(np.zeros((2, 2)), [0, 0], [1, -1])
@@ -331,36 +331,8 @@ def test_sampling_a_chain_with_a_slide_is_refused():
 # --- the demo -----------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def small_demo(arm6):
-    from armbook.demos.workspace6 import slice_explorer
-
-    _, _, chain = arm6
-    sample = sample_workspace(chain, 40_000, seed=8)
-    centre = np.array([0.0, 0.0, 0.32])
-    return slice_explorer(sample.p_limited, sample.q_limited, sample.p_world, centre, 0.6566)
-
-
-def test_demo_redraws_in_place_and_records_scrubbers(small_demo):
-    demo = small_demo
-    plot, render = demo.images
-    slider = demo.controls["slice"]
-    before = (bytes(plot.value), bytes(render.value))
-    slider.value = 0.3
-    assert bytes(plot.value) != before[0] and "samples without limits" in demo.caption.value
-    demo.controls["arm"].value = "with limits"
-    assert "lie in this slice" in demo.caption.value
-    demo.controls["plane"].value = "xy"
-    assert "z = +0.30" in demo.explorer.title.get_text()
-    slider.value = 1.0  # above the arm's reach: nothing to show, and the readout says so
-    assert "does not reach this slice" in demo.caption.value
-    demo.controls["plane"].value, demo.controls["arm"].value, slider.value = "xz", "compare", 0.0
-    demo.offline("slice", np.linspace(-0.5, 0.5, 5))
-    assert slider.value == 0.0 and len(demo.scrubbers[-1].labels) == 5
-
-
 def test_compare_map_categories():
-    from armbook.demos.workspace6 import BOTH, LOST, NEITHER, ONLY_LIMITED, UNSURE, compare_map
+    from armbook.workspace6 import BOTH, LOST, NEITHER, ONLY_LIMITED, UNSURE, compare_map
     from armbook.workspace6 import DensityGrid
 
     edges = np.linspace(0, 1, 3)

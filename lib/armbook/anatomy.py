@@ -19,8 +19,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook.joints import Joint, scalar_joints
-from armbook.models import joint_id, names, site_id
+from armbook.jacobian import site_jacobian
+from armbook.joints import scalar_joints
+from armbook.models import check_data, joint_id, names
 
 #: qpos and qvel entries of each joint type: (name, qpos width, qvel width).
 _JOINT_KINDS = {
@@ -48,6 +49,17 @@ def geom_kind(model: mujoco.MjModel, g: int) -> str:
     return mujoco.mjtGeom(int(model.geom_type[g])).name.removeprefix("mjGEOM_").lower()
 
 
+#: What a geom's three size numbers say, per geom type (m).
+_SIZE_TEXT = {
+    "sphere": "radius {0:.3f}",
+    "capsule": "radius {0:.3f}, half-length {1:.3f}",
+    "cylinder": "radius {0:.3f}, half-height {1:.3f}",
+    "box": "half-sizes {0:.3f} x {1:.3f} x {2:.3f}",
+    "ellipsoid": "semi-axes {0:.3f} x {1:.3f} x {2:.3f}",
+    "plane": "half-sizes {0:.3f} x {1:.3f}, grid {2:.3f}",
+}
+
+
 def geom_size_text(kind: str, size: Sequence[float]) -> str:
     """What MuJoCo's three ``size`` numbers mean for a geom of type ``kind``, with their values (m).
 
@@ -58,19 +70,9 @@ def geom_size_text(kind: str, size: Sequence[float]) -> str:
     s = [float(v) for v in size]
     if len(s) != 3:
         raise ValueError(f"a geom size has 3 numbers, got {len(s)}")
-    if kind == "sphere":
-        return f"radius {s[0]:.3f}"
-    if kind == "capsule":
-        return f"radius {s[0]:.3f}, half-length {s[1]:.3f}"
-    if kind == "cylinder":
-        return f"radius {s[0]:.3f}, half-height {s[1]:.3f}"
-    if kind == "box":
-        return f"half-sizes {s[0]:.3f} x {s[1]:.3f} x {s[2]:.3f}"
-    if kind == "ellipsoid":
-        return f"semi-axes {s[0]:.3f} x {s[1]:.3f} x {s[2]:.3f}"
-    if kind == "plane":
-        return f"half-sizes {s[0]:.3f} x {s[1]:.3f}, grid {s[2]:.3f}"
-    return "size " + " ".join(f"{v:.3f}" for v in s)
+    if kind not in _SIZE_TEXT:
+        return "size " + " ".join(f"{v:.3f}" for v in s)
+    return _SIZE_TEXT[kind].format(*s)
 
 
 @dataclass(frozen=True)
@@ -285,6 +287,7 @@ def joint_axes_world(model: mujoco.MjModel, data: mujoco.MjData, joint_names: Se
     """
     if isinstance(joint_names, str):
         raise TypeError("joint_names must be a list of names, not a single string")
+    check_data(model, data)
     ids = [joint_id(model, n) for n in joint_names]
     if not ids:
         raise ValueError("joint_names is empty")
@@ -330,7 +333,7 @@ def closest_point_to_lines(points, directions) -> tuple[np.ndarray, np.ndarray]:
     return x, distances
 
 
-def wrist_centre(model: mujoco.MjModel, data: mujoco.MjData,
+def wrist_axes_centre(model: mujoco.MjModel, data: mujoco.MjData,
                  wrist_joints: Sequence[str] = ("j4", "j5", "j6")) -> tuple[np.ndarray, np.ndarray]:
     """The point closest to the wrist joints' axes (world, m) and each axis' distance to it (m)."""
     anchors, axes = joint_axes_world(model, data, wrist_joints)
@@ -349,15 +352,6 @@ def axis_angle_deg(u, v) -> float:
     return math.degrees(math.atan2(np.linalg.norm(np.cross(a, b)), float(a @ b)))
 
 
-def sample_q(joints: Sequence[Joint], rng: np.random.Generator, n: int) -> np.ndarray:
-    """``n`` joint vectors drawn uniformly inside the joints' ranges, shape (n, len(joints))."""
-    if int(n) != n or n < 1:
-        raise ValueError(f"n must be a positive integer, got {n!r}")
-    lower = np.array([j.lower for j in joints])
-    upper = np.array([j.upper for j in joints])
-    return rng.uniform(lower, upper, size=(int(n), len(joints)))
-
-
 def end_effector_dof(model: mujoco.MjModel, data: mujoco.MjData, site_name: str,
                      joint_names: Sequence[str] | None = None, tol: float = 1e-9) -> int:
     """How many independent ways the site can move right now: the rank of its 6 x n Jacobian.
@@ -367,12 +361,7 @@ def end_effector_dof(model: mujoco.MjModel, data: mujoco.MjData, site_name: str,
     the largest count as zero. The kinematics are recomputed from ``data.qpos`` first
     (``mj_kinematics`` and ``mj_comPos``, which the Jacobian needs).
     """
-    mujoco.mj_kinematics(model, data)
-    mujoco.mj_comPos(model, data)
-    s = site_id(model, site_name)
     joints = scalar_joints(model, None if joint_names is None else list(joint_names))
-    jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
-    mujoco.mj_jacSite(model, data, jacp, jacr, s)
-    J = np.vstack([jacp, jacr])[:, [j.dof_adr for j in joints]]
+    J = np.vstack(site_jacobian(model, data, site_name, joints))  # recomputes the kinematics first
     sv = np.linalg.svd(J, compute_uv=False)
     return int(np.sum(sv > tol * max(sv[0], 1e-300)))

@@ -27,22 +27,14 @@ import mujoco
 import numpy as np
 
 from armbook.fk import KinematicChain
-from armbook.frames import invert_transform, make_transform, rot_axis
+from armbook._checks import finite_number
+from armbook.frames import invert_transform, make_transform
+from armbook.so3 import rot_axis
 from armbook.joints import Joint, check_q
 
 #: Lines closer than this (m), or axes more parallel than this (|sin| of their angle), count as
 #: intersecting / parallel when the DH frames are placed.
 GEOMETRY_TOL = 1e-9
-
-
-def _finite(name: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {v}")
-    return v
 
 
 def dh_transform(a: float, alpha: float, d: float, theta: float) -> np.ndarray:
@@ -53,7 +45,7 @@ def dh_transform(a: float, alpha: float, d: float, theta: float) -> np.ndarray:
          [ 0,     sα,     cα,    d],
          [ 0,      0,      0,    1]]
     """
-    a, alpha, d, theta = (_finite(n, v) for n, v in (("a", a), ("alpha", alpha), ("d", d), ("theta", theta)))
+    a, alpha, d, theta = (finite_number(n, v) for n, v in (("a", a), ("alpha", alpha), ("d", d), ("theta", theta)))
     ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
     return np.array([
         [ct, -st * ca, st * sa, a * ct],

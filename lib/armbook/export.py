@@ -12,7 +12,7 @@ Nothing is executed: the pages show the outputs committed with the notebooks.
   Nothing is fetched from the network: the require.js tag nbconvert adds is removed, and
   :func:`external_resources` lists anything a page would still load from outside.
 * Live widget views are dropped, because without a kernel they would be dead boxes; a demo
-  that recorded a kernel-free scrubber (:mod:`armbook.demo`) keeps it as HTML, and a widget
+  that recorded a kernel-free scrubber (:mod:`armbook.interactive`) keeps it as HTML, and a widget
   with no fallback is replaced by a note that says so.
 """
 

@@ -42,7 +42,6 @@ structure and refuses one that does not. Angles in rad, lengths in m.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import mujoco
@@ -50,7 +49,8 @@ import numpy as np
 
 from armbook._checks import finite_vector
 from armbook.fk import KinematicChain
-from armbook.frames import angle_difference, check_transform, make_transform, rot_x, rot_y, rot_z, wrap_angle
+from armbook.frames import check_transform, make_transform
+from armbook.so3 import rot_x, rot_y, rot_z, wrap_angle
 from armbook.models import body_id
 
 #: |sin q5| below this is the wrist singularity (J4 and J6 axes aligned).
@@ -249,9 +249,12 @@ class SphericalWristIK:
 
     def wrist_centre(self, T_world_tcp) -> np.ndarray:
         """p_wc = p_tcp - R_world_flange p_flange_tcp: the wrist centre (world, m) for a TCP pose."""
-        T = check_transform(T_world_tcp, "T_world_tcp")
+        return self._wrist_centre(check_transform(T_world_tcp, "T_world_tcp"))[0]
+
+    def _wrist_centre(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(p_world_wc, R_world_flange) for a checked 4x4 TCP pose T."""
         R_world_flange = T[:3, :3] @ self.R_flange_tcp.T
-        return T[:3, 3] - R_world_flange @ self.p_flange_tcp
+        return T[:3, 3] - R_world_flange @ self.p_flange_tcp, R_world_flange
 
     def arm_solutions(self, p_j1_wc: np.ndarray, q1_hint: float = 0.0):
         """J1, J2, J3 (rad) that put the wrist centre at ``p_j1_wc`` (J1 frame, m).
@@ -329,10 +332,10 @@ class SphericalWristIK:
         """
         T = check_transform(T_world_tcp, "T_world_tcp")
         hint = np.zeros(6) if q_hint is None else finite_vector("q_hint", q_hint, 6)
-        T_j1 = self.T_j1_world @ T
-        R_j1_flange = T_j1[:3, :3] @ self.R_flange_tcp.T
-        p_j1_wc = T_j1[:3, 3] - R_j1_flange @ self.p_flange_tcp
-        p_world_wc = self.T_world_j1[:3, :3] @ p_j1_wc + self.T_world_j1[:3, 3]
+        p_world_wc, R_world_flange = self._wrist_centre(T)
+        R_j1_world, p_j1_world = self.T_j1_world[:3, :3], self.T_j1_world[:3, 3]
+        p_j1_wc = R_j1_world @ p_world_wc + p_j1_world  # the wrist centre seen from the J1 frame
+        R_j1_flange = R_j1_world @ R_world_flange
         hint_rel = hint - self.q_ref
         arms, notes, reason = self.arm_solutions(p_j1_wc, hint_rel[0])
         if not arms:
@@ -393,190 +396,3 @@ def analytic_ik(model: mujoco.MjModel, T_world_tcp, *, site: str = "end_effector
     :class:`SphericalWristIK` to solve many poses.
     """
     return SphericalWristIK(model, site).solve(T_world_tcp, q_hint)
-
-
-# --- choosing one solution ----------------------------------------------------------------
-
-STRATEGIES = ("nearest", "within_limits", "least_motion")
-
-
-def select_solution(solutions: AnalyticIK | Sequence[Solution], q_current, strategy: str = "nearest", *,
-                    weights=None, allow_limit_breaks: bool = False) -> Solution | None:
-    """Pick one of several IK solutions; None if no solution qualifies.
-
-    Strategies (each considers only solutions within the joint limits unless
-    ``allow_limit_breaks``):
-
-    * ``"nearest"``: the smallest ‖q - q_current‖ (rad), the smoothest next move;
-    * ``"within_limits"``: the first solution that respects every limit, in the fixed branch
-      order (front, elbow up, no flip first), i.e. a preferred configuration, whatever the
-      current q;
-    * ``"least_motion"``: the smallest weighted motion sqrt(Σ w_k (q_k - q_current,k)²), with
-      ``weights`` (used by this strategy only) defaulting to the mass each joint swings (kg, read
-      from the model: big joints weigh more).
-
-    For "nearest" and "least_motion" each angle is first moved by a multiple of 2π as close to
-    ``q_current`` as its range allows (J6 at +300° and at -60° is the same tool roll, but not
-    the same motion), and the returned Solution carries that q.
-    """
-    if isinstance(solutions, AnalyticIK):
-        solutions = solutions.solutions
-    solutions = list(solutions)
-    if strategy not in STRATEGIES:
-        raise ValueError(f"unknown strategy {strategy!r}; use one of {', '.join(STRATEGIES)}")
-    if not solutions:
-        return None
-    n = len(solutions[0].q)
-    q_current = finite_vector("q_current", q_current, n)
-    pool = solutions if allow_limit_breaks else [s for s in solutions if s.within_limits]
-    if not pool:
-        return None
-    if strategy == "within_limits":
-        return pool[0]
-    if weights is None:
-        space = solutions[0].space
-        w = space.weights if (strategy == "least_motion" and space is not None) else np.ones(n)
-    else:
-        w = finite_vector("weights", weights, n)
-        if np.any(w < 0):
-            raise ValueError(f"weights must be >= 0, got {w}")
-    if strategy == "nearest":
-        w = np.ones(n)
-    best, best_cost = None, math.inf
-    for s in pool:
-        q = s.space.nearest_alias(s.q, q_current) if s.space is not None else s.q
-        cost = float(np.sqrt(np.sum(w * (q - q_current) ** 2)))
-        if cost < best_cost:
-            best, best_cost = (s if q is s.q else _with_q(s, q)), cost
-    return best
-
-
-def _with_q(s: Solution, q: np.ndarray) -> Solution:
-    inside = s.space.within(q) if s.space is not None else np.ones(len(q), bool)
-    breaks = tuple(n for n, ok in zip(s.space.names, inside) if not ok) if s.space is not None else ()
-    return Solution(q, not breaks, s.branch, s.fk_error, breaks, s.shoulder, s.elbow, s.wrist, s.space)
-
-
-def motion_cost(q_from, q_to, weights=None) -> float:
-    """sqrt(Σ w_k (q_to,k - q_from,k)²) in rad (weights default to 1): the cost "least_motion" minimises."""
-    q_from, q_to = finite_vector("q_from", q_from), finite_vector("q_to", q_to)
-    if q_from.shape != q_to.shape:
-        raise ValueError(f"q_from and q_to differ in length: {q_from.shape} vs {q_to.shape}")
-    w = np.ones_like(q_from) if weights is None else finite_vector("weights", weights, len(q_from))
-    return float(np.sqrt(np.sum(w * (q_to - q_from) ** 2)))
-
-
-# --- measurements for the chapter -----------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class StrategyStats:
-    """How one selection strategy did over many (current q, target pose) pairs.
-
-    ``mean_motion``: mean ‖Δq‖ (rad); ``mean_weighted``: mean weighted motion (rad, with the
-    least-motion weights); ``mean_largest``: mean of the largest single-joint move (rad);
-    ``agrees_with_nearest``: fraction of cases in which it chose the same branch as "nearest";
-    ``none``: cases with no solution it could take.
-    """
-
-    strategy: str
-    mean_motion: float
-    mean_weighted: float
-    mean_largest: float
-    agrees_with_nearest: float
-    none: int
-
-
-def compare_strategies(results: Sequence[AnalyticIK], Q_current, strategies: Sequence[str] = STRATEGIES) -> list[StrategyStats]:
-    """Apply each strategy to each (result, q_current) pair and summarise the joint motion it asks for."""
-    Q_current = np.asarray(Q_current, dtype=float)
-    if len(results) != len(Q_current):
-        raise ValueError(f"{len(results)} results but {len(Q_current)} current configurations")
-    picks = {s: [select_solution(r, q, s) for r, q in zip(results, Q_current)] for s in strategies}
-    nearest = picks.get("nearest") or [select_solution(r, q, "nearest") for r, q in zip(results, Q_current)]
-    stats = []
-    for s in strategies:
-        rows = [(p, n, q) for p, n, q in zip(picks[s], nearest, Q_current) if p is not None]
-        if not rows:
-            stats.append(StrategyStats(s, math.nan, math.nan, math.nan, math.nan, len(Q_current)))
-            continue
-        dq = np.array([p.q - q for p, _, q in rows])
-        w = rows[0][0].space.weights
-        stats.append(StrategyStats(
-            s, float(np.linalg.norm(dq, axis=1).mean()), float(np.sqrt((w * dq**2).sum(axis=1)).mean()),
-            float(np.abs(dq).max(axis=1).mean()),
-            float(np.mean([n is not None and p.branch == n.branch for p, n, _ in rows])),
-            len(Q_current) - len(rows)))
-    return stats
-
-
-@dataclass(frozen=True)
-class LandingStudy:
-    """Where the iterative solver lands, compared with the analytic solutions (counts of targets).
-
-    ``nearest``: converged to the analytic solution nearest its start (‖q - q_start‖ with 2π
-    aliases, among those within the limits); ``other``: converged to another analytic solution;
-    ``failed``: did not converge (``failed_at_limit`` of them with some joint on a limit);
-    ``unmatched``: converged to no analytic solution (should be 0).
-    """
-
-    n: int
-    nearest: int
-    other: int
-    failed: int
-    unmatched: int
-    failed_at_limit: int = 0
-
-    @property
-    def fraction_nearest(self) -> float:
-        return self.nearest / self.n
-
-    @property
-    def fraction_nearest_of_converged(self) -> float:
-        converged = self.nearest + self.other + self.unmatched
-        return self.nearest / converged if converged else math.nan
-
-
-def landing_study(model: mujoco.MjModel, n: int = 200, seed: int = 0, *, site: str = "end_effector",
-                  match_tol: float = 1e-4, **solver_options) -> LandingStudy:
-    """Solve ``n`` seeded reachable poses (FK of random in-limit q) iteratively in pose mode
-    from random in-limit starts, and classify each answer against the analytic solutions.
-
-    The iterative solve runs to 1e-8 (m and rad) so that its answer can be matched to an
-    analytic solution to ``match_tol`` rad per joint (modulo 2π).
-    """
-    from armbook.ik import IKSolver
-
-    analytic = SphericalWristIK(model, site)
-    iterative = IKSolver(model, site)
-    rng = np.random.default_rng(seed)
-    Q_true = analytic.chain.sample_q(n, rng)
-    Q_start = analytic.chain.sample_q(n, rng)
-    options = dict(tol=1e-8, tol_rot=1e-8) | solver_options
-    nearest = other = failed = unmatched = at_limit = 0
-    lower, upper = analytic.space.lower, analytic.space.upper
-    for q_true, q_start in zip(Q_true, Q_start):
-        T = analytic.chain.fk(q_true)
-        result = iterative.solve(T, q0=q_start, mode="pose", **options)
-        if not result.success:
-            failed += 1
-            at_limit += bool(np.any((np.abs(result.q - lower) < 1e-9) | (np.abs(result.q - upper) < 1e-9)))
-            continue
-        solutions = analytic.solve(T)
-        if min(np.abs(angle_difference(s.q, result.q)).max() for s in solutions.solutions) > match_tol:
-            unmatched += 1
-            continue
-        best = select_solution(solutions, q_start, "nearest")
-        if best is not None and np.abs(angle_difference(best.q, result.q)).max() <= match_tol:
-            nearest += 1
-        else:
-            other += 1
-    return LandingStudy(n, nearest, other, failed, unmatched, at_limit)
-
-
-def solution_counts(model: mujoco.MjModel, n: int = 1000, seed: int = 0, *, site: str = "end_effector") -> np.ndarray:
-    """For ``n`` seeded reachable poses (FK of random in-limit q): how many analytic solutions
-    respect every joint limit, one count per pose."""
-    analytic = SphericalWristIK(model, site)
-    Q = analytic.chain.sample_q(n, np.random.default_rng(seed))
-    return np.array([len(analytic.solve(analytic.chain.fk(q)).valid) for q in Q])

@@ -6,34 +6,31 @@ Jacobian J_rot maps joint rates to the site's angular velocity in the world fram
 (rad/s per rad/s). Column k is the velocity the tool gets when joint k alone moves at unit
 speed.
 
-This module has four parts:
-
-* the Jacobian from MuJoCo (:func:`site_jacobian`), with columns picked by dof address;
-* finite differences (:func:`numeric_jacobian`, :func:`numeric_pose_jacobian`), including the
-  orientation part through the rotation log map (:func:`armbook.frames.so3_log`);
-* what a Jacobian says about the arm: singular values, the manipulability ellipse and
-  Yoshikawa's measure (:func:`manipulability`, :func:`ellipse_outline`, :func:`planar_rows`);
-* the chapter's measurements and the self-check of exercise 3 (:func:`check_exercise_3`).
+* from MuJoCo: :func:`site_jacobian` (``mj_jacSite``, columns picked by dof address);
+* by finite differences: :func:`numeric_jacobian`, and :func:`numeric_pose_jacobian`, whose
+  rotation columns go through the log map (:func:`armbook.so3.rotation_difference`);
+* which rows count for a planar arm: :func:`motion_plane` and :func:`task_rows`;
+* what J says about the arm: its singular values as the manipulability ellipse and Yoshikawa's
+  measure (:func:`manipulability`, :func:`ellipse_outline`), and how far the linear
+  prediction Δp ≈ J Δq holds (:func:`linearisation_error`).
 """
 
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector
-from armbook.exercises import Feedback
-from armbook.frames import rotation_difference
-from armbook.joints import Joint, scalar_joints, set_q
-from armbook.models import UnknownNameError, load, model_path, site_id
+from armbook._checks import finite_matrix, finite_vector
+from armbook.joints import Joint, path_joints, scalar_joints
+from armbook.models import check_data, joint_id, site_id
+from armbook.so3 import rotation_difference
 
-#: Machine epsilon of float64 (the spacing of floats near 1): 2.2e-16.
-MACHINE_EPS = float(np.finfo(float).eps)
+#: Rows kept for each motion plane of a planar arm (x = 0, y = 1, z = 2).
+PLANE_ROWS = {"xz": (0, 2), "xy": (0, 1), "yz": (1, 2)}
 
 
 # --- the Jacobian from MuJoCo -------------------------------------------------------------------
@@ -50,13 +47,17 @@ def site_jacobian(
     """(J_pos, J_rot) of ``site``, each (3, n), with one column per joint in ``joints``.
 
     ``mj_jacSite`` returns (3, nv) matrices over *every* degree of freedom of the model (a
-    free-floating block adds 6); the columns of the named joints (default: every hinge and
-    slide) are picked by their dof addresses, never by slicing the first n. With
-    ``recompute`` the minimal kinematics the Jacobian needs (mj_kinematics, mj_comPos) are
-    run first, so a changed qpos cannot give a stale answer.
+    free-floating block adds 6); the columns of the named joints (default: the chain of hinges
+    and slides from the world to the site) are picked by their dof addresses, never by slicing
+    the first n. With ``recompute`` the minimal kinematics the Jacobian needs (mj_kinematics,
+    mj_comPos) are run first, so a changed qpos cannot give a stale answer; with
+    ``recompute=False`` it is ``mj_jacSite`` exactly as MuJoCo gives it, stale or not.
     """
     sid = site_id(model, site)
-    if joints is None or (joints and isinstance(joints[0], str)):
+    check_data(model, data)
+    if joints is None:
+        joints = path_joints(model, site)
+    elif joints and isinstance(joints[0], str):
         joints = scalar_joints(model, joints)
     if recompute:
         mujoco.mj_kinematics(model, data)
@@ -68,44 +69,54 @@ def site_jacobian(
     return J_pos_all[:, cols], J_rot_all[:, cols]
 
 
-def dof_table(model: mujoco.MjModel) -> list[tuple[int, str, str]]:
-    """(dof address, joint name, joint type) for every dof of the model, in dof order.
+# --- which rows: planar arms ----------------------------------------------------------------
 
-    A free joint owns 6 dofs (3 translations, then 3 rotations), a ball 3, a hinge or slide 1.
+
+def motion_plane(model: mujoco.MjModel, data: mujoco.MjData, joints: Sequence[Joint] | Sequence[str] | None = None,
+                 tol: float = 1e-12) -> str | None:
+    """The world plane ("xz", "xy" or "yz") a planar arm moves in, read from its joint axes.
+
+    If every joint is a hinge whose world axis (``data.xaxis``, needs kinematics) is parallel
+    to one world axis e, every point of the arm moves perpendicular to e, so the row of e in
+    the position Jacobian is zero by construction. Returns None when the arm is not planar
+    in that sense (mixed axes, or a slide joint).
     """
-    kinds = {0: "free", 1: "ball", 2: "slide", 3: "hinge"}
-    rows = []
-    for dof in range(model.nv):
-        j = int(model.dof_jntid[dof])
-        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) or f"<joint {j}>"
-        rows.append((dof, name, kinds[int(model.jnt_type[j])]))
-    return rows
+    if joints is None or (joints and isinstance(joints[0], str)):
+        joints = scalar_joints(model, joints)
+    if not joints:
+        raise ValueError("motion_plane needs at least one joint")
+    normal = None
+    for j in joints:
+        if j.kind != "hinge":
+            return None
+        axis = np.abs(data.xaxis[joint_id(model, j.name)])
+        k = int(np.argmax(axis))
+        if np.linalg.norm(np.delete(axis, k)) > tol or (normal is not None and k != normal):
+            return None
+        normal = k
+    return {0: "yz", 1: "xz", 2: "xy"}[normal]
 
 
-def load_with_body_first(model_name: str, body: str) -> tuple[mujoco.MjModel, mujoco.MjData]:
-    """Load ``models/<model_name>.xml`` with the top-level body ``body`` moved first in <worldbody>.
+def task_rows(J_pos, plane: str, tol: float = 1e-9) -> np.ndarray:
+    """The rows of a 3-row position Jacobian that span ``plane`` ("xz", "xy", "yz"), shape (2, n).
 
-    MuJoCo numbers bodies, joints and dofs in the order the XML lists them, depth first. The
-    edit changes nothing but that order: the same bodies, joints and geometry, so every pose
-    is the same, only the dof addresses move. (Comments are dropped; the file has no
-    external assets, so it compiles from the edited string.) Returns (model, data) after
-    mj_forward.
+    The dropped row is the one that is zero *by construction* for an arm moving in that
+    plane (all hinges perpendicular to it). As a guard against naming the wrong plane, the
+    dropped row must be zero up to ``tol`` times the largest entry; otherwise ValueError.
     """
-    root = ET.parse(model_path(model_name)).getroot()
-    worldbody = root.find("worldbody")
-    tops = [] if worldbody is None else worldbody.findall("body")
-    moved = [b for b in tops if b.get("name") == body]
-    if not moved:
-        known = [b.get("name") for b in tops]
-        raise UnknownNameError(f"{model_name} has no top-level body named {body!r}; its top-level bodies are: "
-                               f"{', '.join(str(k) for k in known) or '(none)'}")
-    if moved[0] is not tops[0]:
-        worldbody.remove(moved[0])
-        worldbody.insert(list(worldbody).index(tops[0]), moved[0])
-    model = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
-    data = mujoco.MjData(model)
-    mujoco.mj_forward(model, data)
-    return model, data
+    J_pos = finite_matrix("J_pos", J_pos)
+    if J_pos.shape[0] != 3:
+        raise ValueError(f"J_pos must have shape (3, n), rows x, y, z; got shape {J_pos.shape}")
+    if plane not in PLANE_ROWS:
+        raise ValueError(f"plane must be one of {', '.join(PLANE_ROWS)}, got {plane!r}")
+    keep = PLANE_ROWS[plane]
+    dropped = ({0, 1, 2} - set(keep)).pop()
+    scale = max(1.0, float(np.abs(J_pos).max()))
+    if np.abs(J_pos[dropped]).max() > tol * scale:
+        raise ValueError(
+            f"the {'xyz'[dropped]}-row of J_pos is {np.round(J_pos[dropped], 6)}, not zero: this arm does not move "
+            f"in the {plane} plane, so that row carries real motion and must not be dropped")
+    return J_pos[list(keep)]
 
 
 # --- finite differences -------------------------------------------------------------------------
@@ -179,41 +190,7 @@ def numeric_pose_jacobian(fk: Callable[[np.ndarray], np.ndarray], q, eps: float 
     return J_pos, J_rot
 
 
-def fd_error_sweep(f: Callable[[np.ndarray], np.ndarray], q, J_true, eps_values: Sequence[float],
-                   method: str = "forward") -> np.ndarray:
-    """Largest entry-wise error max|J_fd(ε) - J_true| for each step ε in ``eps_values``."""
-    J_true = np.asarray(J_true, float)
-    return np.array([np.abs(numeric_jacobian(f, q, eps, method).reshape(J_true.shape) - J_true).max()
-                     for eps in eps_values])
-
-
-def optimal_step(method: str = "forward", u: float = MACHINE_EPS) -> float:
-    """The textbook best step for unit-sized f and derivatives: √u (forward), ∛u (central).
-
-    Forward: error ≈ ε/2 |f''| + 2u|f|/ε, smallest at ε ~ √u ≈ 1.5e-8;
-    central: error ≈ ε²/6 |f'''| + u|f|/ε, smallest at ε ~ ∛u ≈ 6e-6.
-    """
-    _check_step(1.0, method)
-    return math.sqrt(u) if method == "forward" else u ** (1.0 / 3.0)
-
-
 # --- what the Jacobian says about the arm ----------------------------------------------------------
-
-
-def planar_rows(J_pos, plane: str = "xz") -> np.ndarray:
-    """The two rows of a (3, n) positional Jacobian that a planar arm can move in, shape (2, n).
-
-    The book's planar arms turn about +Y, so their tip never leaves the XZ plane: the y-row
-    of J_pos is zero by construction, one singular value of the 3x3 matrix is always 0, and
-    that zero says nothing about singularity. Take the x- and z-rows instead.
-    """
-    J_pos = np.asarray(J_pos, dtype=float)
-    if J_pos.ndim != 2 or J_pos.shape[0] != 3:
-        raise ValueError(f"J_pos must have shape (3, n), got {J_pos.shape}")
-    rows = {"xy": [0, 1], "xz": [0, 2], "yz": [1, 2]}
-    if plane not in rows:
-        raise ValueError(f"plane must be one of {', '.join(rows)}, got {plane!r}")
-    return J_pos[rows[plane]]
 
 
 @dataclass(frozen=True)
@@ -243,11 +220,7 @@ class Manipulability:
 
 def manipulability(J) -> Manipulability:
     """SVD, ellipsoid axes and Yoshikawa's w = √det(J Jᵀ) of a finite (m, n) Jacobian."""
-    J = np.asarray(J, dtype=float)
-    if J.ndim != 2 or J.size == 0:
-        raise ValueError(f"J must be a non-empty 2-D matrix, got shape {J.shape}")
-    if not np.all(np.isfinite(J)):
-        raise ValueError("J must be finite; it contains NaN or inf")
+    J = finite_matrix("J", J)
     U, s, _ = np.linalg.svd(J, full_matrices=True)
     m = J.shape[0]
     sigma = np.zeros(m)
@@ -259,9 +232,9 @@ def manipulability(J) -> Manipulability:
 
 def ellipse_outline(J2, n: int = 121) -> np.ndarray:
     """Points (n, 2) on the ellipse {J q̇ : ‖q̇‖ = 1} of a (2, k) Jacobian: U diag(σ) (cos t, sin t)."""
-    J2 = np.asarray(J2, dtype=float)
-    if J2.ndim != 2 or J2.shape[0] != 2:
-        raise ValueError(f"J2 must have shape (2, k); for a planar arm use planar_rows(J_pos), got {J2.shape}")
+    J2 = finite_matrix("J2", J2)
+    if J2.shape[0] != 2:
+        raise ValueError(f"J2 must have shape (2, k); for a planar arm use task_rows(J_pos, plane), got {J2.shape}")
     if n < 3:
         raise ValueError(f"n must be at least 3, got {n}")
     axes = manipulability(J2).axes
@@ -290,145 +263,3 @@ def linearisation_error(fk_p: Callable[[np.ndarray], np.ndarray], J, q, directio
         dp = np.asarray(fk_p(q + s * d), float) - p0
         out.append(np.linalg.norm(dp - J @ (s * d)) / np.linalg.norm(dp))
     return np.array(out)
-
-
-def first_crossing(x, y, level: float) -> float:
-    """The first x at which y reaches ``level``, interpolated on log-log axes (nan if never).
-
-    ``x`` must be increasing and positive, ``y`` positive.
-    """
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    above = np.flatnonzero(y >= level)
-    if above.size == 0:
-        return math.nan
-    i = int(above[0])
-    if i == 0:
-        return float(x[0])
-    lx, ly = np.log(x[i - 1: i + 1]), np.log(y[i - 1: i + 1])
-    t = (math.log(level) - ly[0]) / (ly[1] - ly[0])
-    return float(math.exp(lx[0] + t * (lx[1] - lx[0])))
-
-
-# --- exercise 3 ------------------------------------------------------------------------------------
-
-#: Exercise 3: a numeric Jacobian of the 3-link planar arm's tip at the chapter's configuration.
-EXERCISE_3 = {"model": "planar_3link", "site": "tip", "q": (0.4, -0.6, 0.3)}
-
-#: An answer within this (max entry-wise, m/rad) of mj_jacSite counts as right: a forward
-#: difference with ε between about 1e-9 and 1e-5 lands here.
-EXERCISE_3_TOLERANCE = 1e-5
-
-
-_EXERCISE_ARM: tuple[mujoco.MjModel, mujoco.MjData, list[Joint]] | None = None
-
-
-def _exercise_arm() -> tuple[mujoco.MjModel, mujoco.MjData, list[Joint]]:
-    """The exercise's model, a private MjData and its joints, loaded once."""
-    global _EXERCISE_ARM
-    if _EXERCISE_ARM is None:
-        model, data = load(EXERCISE_3["model"])
-        _EXERCISE_ARM = (model, data, scalar_joints(model))
-    return _EXERCISE_ARM
-
-
-def exercise_3_reference(q=None) -> np.ndarray:
-    """The analytic J_pos (3x3, m/rad) of the exercise arm's tip at q (default: the exercise's q)."""
-    model, data, joints = _exercise_arm()
-    set_q(model, data, joints, EXERCISE_3["q"] if q is None else q)
-    return site_jacobian(model, data, EXERCISE_3["site"], joints)[0]
-
-
-def _tip_position(q) -> np.ndarray:
-    model, data, joints = _exercise_arm()
-    set_q(model, data, joints, q, clip=True)
-    mujoco.mj_kinematics(model, data)
-    return data.site_xpos[site_id(model, EXERCISE_3["site"])].copy()
-
-
-def _diagnose(J: np.ndarray, J_true: np.ndarray) -> list[str]:
-    """Reasons a (3, 3) answer may be off, most specific first (empty if nothing matches)."""
-    q = np.array(EXERCISE_3["q"])
-    close = lambda A, tol=1e-4: np.abs(J - A).max() < tol * max(1.0, np.abs(A).max())  # noqa: E731
-    if close(J_true.T):
-        return ["this is the transpose: rows must be x, y, z and columns the joints j1, j2, j3"]
-    if np.abs(J).max() > 100 * np.abs(J_true).max():
-        return [f"entries up to {np.abs(J).max():.3g} m/rad for an arm 0.9 m long: f(q) and f(q + ε e_k) come "
-                "from different states, e.g. f(q) was read before mj_forward (a stale position divided by a tiny ε)"]
-    zero_cols = [k + 1 for k in range(3) if np.abs(J[:, k]).max() < 1e-12]
-    if len(zero_cols) == 3:
-        return ["every entry is 0: the perturbed positions were read without recomputing the kinematics "
-                "(call mujoco.mj_forward, or at least mj_kinematics, after each change of qpos)"]
-    if zero_cols:
-        return [f"column(s) {zero_cols} are 0: the tip position for those joints was read before the "
-                "kinematics were recomputed (mj_forward after each qpos change)"]
-    if close(-J_true):
-        return ["every column has the wrong sign: a forward difference is (f(q + ε e_k) - f(q)) / ε, "
-                "not (f(q) - f(q + ε e_k)) / ε"]
-    flipped = [k + 1 for k in range(3) if np.abs(J[:, k] + J_true[:, k]).max() < 1e-4 < np.abs(J_true[:, k]).max()]
-    if flipped:
-        return [f"column(s) {flipped} have the wrong sign (check the order of the subtraction for those joints)"]
-    if close(J_true * math.pi / 180):
-        return ["the columns are π/180 times too small: you differentiated per degree; the Jacobian is per radian "
-                "(MuJoCo's qpos is in radians)"]
-    if close(J_true * 180 / math.pi):
-        return ["the columns are 180/π times too large: the step was added in radians but divided in degrees "
-                "(or the other way round)"]
-    for label, q_wrong in (("np.radians(q): you treated the radians as degrees", np.radians(q)),
-                           ("q = 0: the Jacobian is stale, taken before qpos was set (or without mj_forward after it)",
-                            np.zeros(3))):
-        if close(exercise_3_reference(q_wrong)):
-            return [f"this is the Jacobian at {label}"]
-    error = np.abs(J - J_true).max()
-    best = None
-    for method in ("forward", "central"):
-        for eps in np.logspace(-1, -5, 17):
-            e = np.abs(numeric_jacobian(_tip_position, q, eps, method) - J_true).max()
-            d = np.abs(numeric_jacobian(_tip_position, q, eps, method) - J).max()
-            if d < 0.05 * error and (best is None or d < best[2]):
-                best = (method, eps, d, e)
-    if best is not None:
-        method, eps, _, _ = best
-        return [f"the error looks like the truncation error of a {method} difference with a step of about "
-                f"{eps:.0e}: that error shrinks like ε{'²' if method == 'central' else ''}, so use a smaller step "
-                "(about 1e-6 for a forward difference)"]
-    return []
-
-
-def check_exercise_3(J_reader) -> Feedback:
-    """Compare a numeric J_pos of the 3-link arm's tip at q = (0.4, -0.6, 0.3) with mj_jacSite.
-
-    ``J_reader`` should be (3, 3): rows x, y, z of the tip position (m), columns j1, j2, j3
-    (per rad). Reports the largest error and, when it is too large, the likely mistake:
-    shape, degrees, a step too large, a stale (unrecomputed) state, or a sign.
-    """
-    J_true = exercise_3_reference()
-    try:
-        J = np.asarray(J_reader, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback([f"  WRONG: could not read your answer as a matrix of numbers ({type(J_reader).__name__})"], False)
-    if J.shape == (6, 3):
-        J = J[:3]
-        note = ["  note: you passed a 6x3 [J_pos; J_rot]; only the top three (position) rows are checked"]
-    else:
-        note = []
-    if J.shape != (3, 3):
-        hint = {(2, 3): "you kept only two rows (x, z?); the exercise asks for all three rows x, y, z (y is 0)",
-                (3,): "that is one column; stack one column per joint into a (3, 3) matrix",
-                (3, 1): "that is one column; stack one column per joint into a (3, 3) matrix"}.get(
-            J.shape, "expected (3, 3): 3 rows (x, y, z) by 3 columns (j1, j2, j3)")
-        if J.ndim == 2 and J.shape[0] == 3 and J.shape[1] > 3:
-            hint = (f"(3, {J.shape[1]}) has more columns than the arm has joints: pick the joints' columns "
-                    "(by dof address), don't pass every dof")
-        return Feedback([f"  WRONG: shape {J.shape}: {hint}"], False)
-    if not np.all(np.isfinite(J)):
-        return Feedback(["  WRONG: your matrix contains NaN or inf (a division by a zero step?)"], False)
-    error = float(np.abs(J - J_true).max())
-    if error <= EXERCISE_3_TOLERANCE:
-        return Feedback([*note, f"  right: largest difference from mj_jacSite {error:.1e} m/rad "
-                                f"(tolerance {EXERCISE_3_TOLERANCE:.0e})"], True)
-    lines = [*note, f"  WRONG: largest difference from mj_jacSite {error:.2g} m/rad "
-                    f"(tolerance {EXERCISE_3_TOLERANCE:.0e})"]
-    reasons = _diagnose(J, J_true)
-    lines += [f"  likely cause: {r}" for r in reasons] or [
-        "  no common mistake matches; compare column by column with the analytic Jacobian"]
-    return Feedback(lines, False)

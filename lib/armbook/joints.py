@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook.models import joint_id, names
+from armbook._checks import float_array, whole_number
+from armbook.models import check_data, check_model, joint_id, names, site_id
 
 _TYPE_NAMES = {
     int(mujoco.mjtJoint.mjJNT_HINGE): "hinge",
@@ -56,6 +57,7 @@ def scalar_joints(model: mujoco.MjModel, joint_names: list[str] | None = None) -
     Free and ball joints are skipped when no names are given; naming one is an error, since
     it has no single scalar value to put on a slider.
     """
+    check_model(model)
     if joint_names is None:
         scalar = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
         ids = [i for i in range(model.njnt) if int(model.jnt_type[i]) in scalar]
@@ -69,6 +71,41 @@ def scalar_joints(model: mujoco.MjModel, joint_names: list[str] | None = None) -
                              "each joint may appear once")
         ids = [joint_id(model, n) for n in joint_names]
     return [joint_by_id(model, i) for i in ids]
+
+
+def joint_limits(joints: list[Joint]) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper): the joints' ranges as two arrays (rad / m)."""
+    return np.array([j.lower for j in joints]), np.array([j.upper for j in joints])
+
+
+def path_bodies(model: mujoco.MjModel, site: str) -> list[int]:
+    """Ids of the bodies on the path from the world to ``site``'s body, base first (the world excluded)."""
+    body = int(model.site_bodyid[site_id(model, site)])
+    path = []
+    while body != 0:
+        path.append(body)
+        body = int(model.body_parentid[body])
+    return path[::-1]
+
+
+def path_joints(model: mujoco.MjModel, site: str) -> list[Joint]:
+    """The hinge and slide joints on the path from the world to ``site``, base first: the arm's chain."""
+    ids = [j for b in path_bodies(model, site)
+           for j in range(int(model.body_jntadr[b]), int(model.body_jntadr[b]) + int(model.body_jntnum[b]))]
+    return [joint_by_id(model, j) for j in ids]
+
+
+def sample_q(joints: list[Joint], n: int, rng: np.random.Generator, *, limits: bool = True) -> np.ndarray:
+    """``n`` joint vectors drawn uniformly within the joints' ranges, shape (n, len(joints)).
+
+    With ``limits=False`` every hinge is drawn from [-π, π) instead (the arm without limits).
+    """
+    n = whole_number("n", n)
+    lower, upper = joint_limits(joints)
+    if not limits:
+        hinge = np.array([j.kind == "hinge" for j in joints])
+        lower[hinge], upper[hinge] = -math.pi, math.pi
+    return rng.uniform(lower, upper, size=(int(n), len(joints)))
 
 
 def joint_by_id(model: mujoco.MjModel, i: int) -> Joint:
@@ -96,14 +133,13 @@ def check_q(joints: list[Joint], q: np.ndarray | list[float], *, clip: bool = Fa
     value outside a limited joint's range unless ``clip=True``, in which case the value is
     moved to the nearest limit and the joint's name is reported in the returned list.
     """
-    q = np.asarray(q, dtype=float)
+    q = float_array("q", q)
     if q.ndim != 1 or q.shape[0] != len(joints):
         raise ValueError(f"expected {len(joints)} joint values ({', '.join(j.name for j in joints)}), got shape {q.shape}")
     bad = [j.name for j, v in zip(joints, q) if not np.isfinite(v)]
     if bad:
         raise ValueError(f"joint values must be finite numbers; got NaN or inf for {', '.join(bad)}")
-    lower = np.array([j.lower for j in joints])
-    upper = np.array([j.upper for j in joints])
+    lower, upper = joint_limits(joints)
     limited = np.array([j.limited for j in joints])
     outside = limited & ((q < lower) | (q > upper))
     if not outside.any():
@@ -123,6 +159,7 @@ def set_q(model: mujoco.MjModel, data: mujoco.MjData, joints: list[Joint], q, *,
 
     Only qpos changes; call ``mujoco.mj_kinematics`` (or ``mj_forward``) before reading positions.
     """
+    check_data(model, data)
     q, clipped = check_q(joints, q, clip=clip)
     for j, v in zip(joints, q):
         data.qpos[j.qpos_adr] = v
@@ -143,6 +180,10 @@ def set_hinges_deg(model: mujoco.MjModel, data: mujoco.MjData, joints: list[Join
 
 def get_q(data: mujoco.MjData, joints: list[Joint]) -> np.ndarray:
     """The current values of ``joints`` read from ``data.qpos``."""
+    if not isinstance(data, mujoco.MjData):
+        raise TypeError(f"data must be a mujoco.MjData, got {type(data).__name__}")
+    if any(j.qpos_adr >= data.qpos.shape[0] for j in joints):
+        raise ValueError(f"data has {data.qpos.shape[0]} qpos entries, too few for these joints: it belongs to another model")
     return np.array([data.qpos[j.qpos_adr] for j in joints])
 
 

@@ -53,6 +53,35 @@ def load(name: str) -> tuple[mujoco.MjModel, mujoco.MjData]:
     return model, data
 
 
+def check_model(model, name: str = "model") -> mujoco.MjModel:
+    """``model`` itself, or TypeError unless it is a compiled ``mujoco.MjModel``."""
+    if not isinstance(model, mujoco.MjModel):
+        hint = " (load(...) returns (model, data): unpack both)" if isinstance(model, tuple) else ""
+        raise TypeError(f"{name} must be a mujoco.MjModel, got {type(model).__name__}{hint}")
+    return model
+
+
+def check_data(model: mujoco.MjModel, data, name: str = "data") -> mujoco.MjData:
+    """``data`` itself, or an error unless it is an ``MjData`` made for ``model``.
+
+    MuJoCo does not check this: given the data of another model it reads and writes past the
+    arrays it expects, so a wrong pairing returns numbers that mean nothing (or overwrites
+    memory). An MjData made from ``model``, or from a model with the same sizes (the same file
+    loaded twice), passes.
+    """
+    check_model(model)
+    if not isinstance(data, mujoco.MjData):
+        raise TypeError(f"{name} must be a mujoco.MjData, got {type(data).__name__}")
+    if data.model is model:
+        return data
+    sizes = ("nq", "nv", "nu", "nbody", "njnt", "nsite", "ngeom", "nmocap")
+    other = data.model
+    differ = [f"{k} {getattr(other, k)} vs {getattr(model, k)}" for k in sizes if getattr(other, k) != getattr(model, k)]
+    if differ:
+        raise ValueError(f"{name} belongs to another model ({', '.join(differ)}); make it with mujoco.MjData(model)")
+    return data
+
+
 _KIND_TO_OBJ = {
     "body": (mujoco.mjtObj.mjOBJ_BODY, "nbody"),
     "joint": (mujoco.mjtObj.mjOBJ_JOINT, "njnt"),
@@ -60,17 +89,20 @@ _KIND_TO_OBJ = {
     "geom": (mujoco.mjtObj.mjOBJ_GEOM, "ngeom"),
     "camera": (mujoco.mjtObj.mjOBJ_CAMERA, "ncam"),
     "actuator": (mujoco.mjtObj.mjOBJ_ACTUATOR, "nu"),
+    "keyframe": (mujoco.mjtObj.mjOBJ_KEY, "nkey"),
 }
 
 
 def names(model: mujoco.MjModel, kind: str) -> list[str]:
     """All names of one kind of object ("body", "joint", "site", ...) in id order."""
+    check_model(model)
     obj, count = _lookup_kind(kind)
     return [mujoco.mj_id2name(model, obj, i) or f"<unnamed {kind} {i}>" for i in range(getattr(model, count))]
 
 
 def name_to_id(model: mujoco.MjModel, kind: str, name: str) -> int:
     """Id of the object of ``kind`` called ``name``: ``mj_name2id`` that never returns -1."""
+    check_model(model)
     obj, _ = _lookup_kind(kind)
     if not isinstance(name, str):
         raise TypeError(f"a {kind} name must be a string, got {type(name).__name__} {name!r}")

@@ -25,13 +25,8 @@ The naive sum has a fixed point short of the target: the iteration stops moving 
 rests about |J b| from the target, however many iterations are run and whatever the step
 fraction α (which scales both terms alike).
 
-**Self-motion** (自运动) moves the joints along the null space with the tool held still.
-Integrating q ← q + h N(q) z with finite steps h drifts: the first-order change of the tip
-J h N z is zero, but the second-order one, (h²/2) times the curvature of p(q) along the
-step, is not, and it accumulates over the s/h steps of a path of length s to about
-s h κ / 2. One position-IK (Newton) step back to the held tip after every null step
-leaves only a remainder of the order of the square of the per-step drift: nanometres for
-steps of a few hundredths of a radian (:class:`PositionTask`).
+Moving the joints along the null space with the tool held still (self-motion) is
+:mod:`armbook.self_motion`.
 
 Units: q in rad (hinges), J in m/rad, e in m, N and the gain k dimensionless.
 """
@@ -39,54 +34,24 @@ Units: q in rad (hinges), J in m/rad, e in m, N and the gain k dimensionless.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 
-import mujoco
 import numpy as np
 
-from armbook.ik import IKResult, IKSolver, path_joints
-from armbook.jacobian import site_jacobian
-from armbook.joints import Joint, check_q, scalar_joints
-from armbook.models import joint_id, site_id
-from armbook.singularity import PLANE_ROWS, check_rcond, dls_step
+from armbook._checks import finite_matrix, finite_vector, positive_number
+from armbook.ik import Step
+from armbook.singularity import check_rcond, dls_step
 
 #: The chapter's IK_CENTER_BIAS: the gain k of the centring bias b = k (q_c - q).
 CENTRE_GAIN = 0.05
 #: The chapter's IK_DAMPING: λ of the damped least-squares step (m/rad).
 IK_DAMPING = 0.02
-#: Relative cut-off of the pseudo-inverse in N = I - J⁺J: σ_i <= rcond · σ_max counts as 0.
-DEFAULT_RCOND = 1e-10
-
-#: The signature of solve_ik's ``step=`` hook: (J, e, q) -> Δq.
-Step = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+#: Relative cut-off for the rank of J in N = I - J⁺J: σ_i <= rcond · σ_max counts as 0. Above
+#: round-off (about 1e-16 σ_max), so that a direction that is lost only up to rounding counts
+#: as lost; :data:`armbook.singularity.PINV_RCOND` is numpy's raw default, for showing pinv itself.
+RANK_RCOND = 1e-10
 
 
 # --- input checks -----------------------------------------------------------------------------
-
-
-def _matrix(J, name: str = "J") -> np.ndarray:
-    try:
-        J = np.asarray(J, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a matrix of numbers, got {J!r}") from None
-    if J.ndim != 2 or 0 in J.shape:
-        raise ValueError(f"{name} must be a non-empty 2-D matrix (task rows x joints), got shape {J.shape}")
-    if not np.all(np.isfinite(J)):
-        raise ValueError(f"{name} must be finite; it holds NaN or inf at {np.argwhere(~np.isfinite(J)).tolist()[:3]}")
-    return J
-
-
-def _vector(name: str, v, size: int, what: str) -> np.ndarray:
-    try:
-        v = np.asarray(v, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a vector of numbers, got {v!r}") from None
-    if v.shape != (size,):
-        raise ValueError(f"{name} must have shape ({size},) to match {what}, got shape {v.shape}")
-    if not np.all(np.isfinite(v)):
-        raise ValueError(f"{name} must be finite, got {v}")
-    return v
 
 
 def _limits(lower, upper) -> tuple[np.ndarray, np.ndarray]:
@@ -112,20 +77,10 @@ def _gain(gain) -> float:
     return g
 
 
-def _positive(name: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v) or v <= 0:
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
-    return v
-
-
 # --- the null space --------------------------------------------------------------------------
 
 
-def nullspace_projector(J, rcond: float = DEFAULT_RCOND) -> np.ndarray:
+def nullspace_projector(J, rcond: float = RANK_RCOND) -> np.ndarray:
     """N = I - J⁺ J (n x n) for a task Jacobian J (m x n): the projector onto J's null space.
 
     J⁺ is ``np.linalg.pinv(J, rcond)``: singular values below rcond · σ_max count as 0, so
@@ -134,34 +89,34 @@ def nullspace_projector(J, rcond: float = DEFAULT_RCOND) -> np.ndarray:
     n - rank J. A row of J that is zero by construction (the y-row of a planar arm) changes
     nothing: J⁺J only sees J's row space.
     """
-    J = _matrix(J)
+    J = finite_matrix("J", J)
     rcond = check_rcond(rcond)
     N = np.eye(J.shape[1]) - np.linalg.pinv(J, rcond=rcond) @ J
     return 0.5 * (N + N.T)  # exactly symmetric (the product is only up to round-off)
 
 
-def task_rank(J, rcond: float = DEFAULT_RCOND) -> int:
+def task_rank(J, rcond: float = RANK_RCOND) -> int:
     """rank J: the number of singular values above rcond · σ_max (0 for J = 0)."""
-    J = _matrix(J)
+    J = finite_matrix("J", J)
     s = np.linalg.svd(J, compute_uv=False)
     return int(np.sum(s > check_rcond(rcond) * s[0])) if s[0] > 0 else 0
 
 
-def degree_of_redundancy(J, rcond: float = DEFAULT_RCOND) -> int:
+def degree_of_redundancy(J, rcond: float = RANK_RCOND) -> int:
     """n - rank J: how many independent joint motions leave the task unchanged."""
-    J = _matrix(J)
+    J = finite_matrix("J", J)
     return J.shape[1] - task_rank(J, rcond)
 
 
-def self_motion_step(J, q, z, *, rcond: float = DEFAULT_RCOND) -> np.ndarray:
+def self_motion_step(J, q, z, *, rcond: float = RANK_RCOND) -> np.ndarray:
     """Δq = N z: the part of the joint motion z (rad) that does not move the task (to first order).
 
     ``q`` is only checked against J (one value per column); N depends on q through J.
     """
-    J = _matrix(J)
+    J = finite_matrix("J", J)
     n = J.shape[1]
-    _vector("q", q, n, f"J's {n} columns")
-    z = _vector("z", z, n, f"J's {n} columns")
+    finite_vector("q", q, n, f"J's {n} columns")
+    z = finite_vector("z", z, n, f"J's {n} columns")
     return nullspace_projector(J, rcond) @ z
 
 
@@ -183,7 +138,7 @@ def joint_centring_bias(q, lower, upper, gain: float = CENTRE_GAIN, *, normalise
     the chapter's plain form.
     """
     lower, upper = _limits(lower, upper)
-    q = _vector("q", q, lower.size, f"the {lower.size} joint limits")
+    q = finite_vector("q", q, lower.size, f"the {lower.size} joint limits")
     b = _gain(gain) * (0.5 * (lower + upper) - q)
     return b / (0.5 * (upper - lower)) if normalise else b
 
@@ -195,7 +150,7 @@ def limit_margins(q, lower, upper) -> np.ndarray:
     outside the range.
     """
     lower, upper = _limits(lower, upper)
-    q = _vector("q", q, lower.size, f"the {lower.size} joint limits")
+    q = finite_vector("q", q, lower.size, f"the {lower.size} joint limits")
     return np.minimum(q - lower, upper - q) / (upper - lower)
 
 
@@ -208,13 +163,13 @@ def limit_margin(q, lower, upper) -> float:
 
 
 def _step_inputs(J, e, q, lower, upper):
-    J = _matrix(J)
+    J = finite_matrix("J", J)
     m, n = J.shape
-    e = _vector("e", e, m, f"J's {m} rows")
+    e = finite_vector("e", e, m, f"J's {m} rows")
     lower, upper = _limits(lower, upper)
     if lower.size != n:
         raise ValueError(f"J has {n} columns (joints) but the limits are for {lower.size} joints")
-    q = _vector("q", q, n, f"J's {n} columns")
+    q = finite_vector("q", q, n, f"J's {n} columns")
     return J, e, q, lower, upper
 
 
@@ -230,7 +185,7 @@ def naive_bias_step(J, e, q, lower, upper, *, gain: float = CENTRE_GAIN, lam: fl
 
 
 def projected_bias_step(J, e, q, lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPING,
-                        rcond: float = DEFAULT_RCOND, normalise: bool = False) -> np.ndarray:
+                        rcond: float = RANK_RCOND, normalise: bool = False) -> np.ndarray:
     """Δq = Δq_DLS + N b (rad): the bias projected onto the null space, J Δq = J Δq_DLS."""
     J, e, q, lower, upper = _step_inputs(J, e, q, lower, upper)
     b = joint_centring_bias(q, lower, upper, gain, normalise=normalise)
@@ -248,7 +203,7 @@ def naive_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPI
     """
     lower, upper = _limits(lower, upper)
     _gain(gain)
-    scale = 1.0 if alpha is None else 1.0 / _positive("alpha", alpha)
+    scale = 1.0 if alpha is None else 1.0 / positive_number("alpha", alpha)
 
     def step(J, e, q):
         J, e, q, _, _ = _step_inputs(J, e, q, lower, upper)
@@ -258,7 +213,7 @@ def naive_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPI
     return step
 
 
-def projected_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPING, rcond: float = DEFAULT_RCOND,
+def projected_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPING, rcond: float = RANK_RCOND,
                    normalise: bool = False) -> Step:
     """A ``step=`` hook for :func:`armbook.ik.solve_ik`: :func:`projected_bias_step` with the limits bound.
 
@@ -283,7 +238,7 @@ def naive_equilibrium_error(J, q, lower, upper, *, gain: float = CENTRE_GAIN, la
     |J b| = k |J (q_c - q)| (m), independent of α. Exact when the row-space part of b is all
     of it (b has no null-space part left), which is where the iteration ends.
     """
-    J = _matrix(J)
+    J = finite_matrix("J", J)
     lower, upper = _limits(lower, upper)
     b = joint_centring_bias(q, lower, upper, gain)
     m = J.shape[0]
@@ -292,7 +247,7 @@ def naive_equilibrium_error(J, q, lower, upper, *, gain: float = CENTRE_GAIN, la
 
 def dls_only(lam: float = IK_DAMPING) -> Step:
     """A ``step=`` hook that is solve_ik's own step, Δq = Δq_DLS (for recording it, see :class:`RecordingStep`)."""
-    _positive("lam", lam)
+    positive_number("lam", lam)
 
     def step(J, e, q):
         return dls_step(J, e, lam)
@@ -322,264 +277,3 @@ class RecordingStep:
             self.qs.append(np.array(q, dtype=float))
             self._last_e = e.copy()
         return self.step(J, e, q)
-
-
-# --- measuring the variants over many targets ----------------------------------------------------
-
-VARIANTS = ("no bias", "naive", "projected")
-
-
-@dataclass
-class VariantRuns:
-    """One variant's solves over a list of targets.
-
-    ``residual``: what solve_ik returned, |p_target - p(q)| of its best q (m);
-    ``final``: the error at the last iteration (m), where the naive iteration settles;
-    ``margin``: :func:`limit_margin` of the returned q.
-    """
-
-    name: str
-    results: list[IKResult]
-    residual: np.ndarray
-    final: np.ndarray
-    success: np.ndarray
-    iterations: np.ndarray
-    margin: np.ndarray
-
-    @property
-    def success_rate(self) -> float:
-        return float(self.success.mean())
-
-
-def summarise(values) -> tuple[float, float, float]:
-    """(median, 90th percentile, max) of a sample."""
-    v = np.asarray(values, dtype=float)
-    return float(np.median(v)), float(np.percentile(v, 90)), float(v.max())
-
-
-def bias_study(model: mujoco.MjModel, targets, *, site: str = "end_effector", q0=None, gain: float = CENTRE_GAIN,
-               lam: float = IK_DAMPING, alpha: float = 0.5, max_iter: int = 200, stall_iter: int = 25,
-               variants: Sequence[str] = VARIANTS, naive_alpha: float | None = None) -> dict[str, VariantRuns]:
-    """Solve every target (position mode) with each variant; the same start, λ, α and stopping rules.
-
-    ``variants``: any of "no bias" (solve_ik's own DLS step), "naive" (:func:`naive_bias`) and
-    "projected" (:func:`projected_bias`). ``q0``: the start for every target (default q = 0,
-    clipped into the limits). ``naive_alpha``: see :func:`naive_bias`.
-    """
-    solver = IKSolver(model, site)
-    lower, upper = solver.lower, solver.upper
-    q_start = np.clip(np.zeros(len(solver.joints)), lower, upper) if q0 is None else np.asarray(q0, float)
-    hooks = {"no bias": None,
-             "naive": naive_bias(lower, upper, gain=gain, lam=lam, alpha=naive_alpha),
-             "projected": projected_bias(lower, upper, gain=gain, lam=lam)}
-    out = {}
-    for name in variants:
-        if name not in hooks:
-            raise ValueError(f"unknown variant {name!r}; choose from {', '.join(hooks)}")
-        runs = [solver.solve(p, q0=q_start, lam=lam, alpha=alpha, max_iter=max_iter, stall_iter=stall_iter,
-                             step=hooks[name]) for p in targets]
-        out[name] = VariantRuns(
-            name, runs, np.array([r.residual for r in runs]), np.array([r.history[-1] for r in runs]),
-            np.array([r.success for r in runs]), np.array([r.iterations for r in runs]),
-            np.array([limit_margin(r.q, lower, upper) for r in runs]))
-    return out
-
-
-# --- self-motion: the tool held still while the joints move --------------------------------------
-
-
-@dataclass
-class SelfMotionPath:
-    """Configurations along a self-motion, ordered by the path parameter s (rad of joint travel).
-
-    ``s`` (K,), ``Q`` (K, n) joint vectors, ``drift`` (K,) the tip's distance from the held
-    position (m), ``stops``: why the path ends at each end (e.g. "j2 reaches its limit").
-    """
-
-    s: np.ndarray
-    Q: np.ndarray
-    drift: np.ndarray
-    p_hold: np.ndarray
-    stops: tuple[str, str] = ("", "")
-    corrected: bool = True
-    h: float = 0.0
-
-    def index(self, s: float) -> int:
-        """The index of the stored configuration nearest to path parameter s."""
-        return int(np.argmin(np.abs(self.s - float(s))))
-
-    def at(self, s: float) -> np.ndarray:
-        """The stored configuration nearest to s (a copy): cheap, and the same every time."""
-        return self.Q[self.index(s)].copy()
-
-
-class PositionTask:
-    """The position of one site as a task: its Jacobian, its null space, and self-motion in it.
-
-    ``plane`` ("xz" for the book's planar arms, None for a 3-D task) picks the task rows;
-    the task coordinates are then (x, z) instead of (x, y, z). ``joints``: default every
-    hinge and slide on the path from the world to the site. Positions and Jacobians come from
-    MuJoCo (mj_kinematics, mj_jacSite) in a private MjData, so the caller's data is untouched.
-
-    :meth:`path` integrates a self-motion (tip held, joints moving along the null space),
-    :meth:`settle` keeps applying the projected centring bias with the tip held, and
-    :meth:`correct` is the position-IK step that pulls the tip back after a null-space step.
-    """
-
-    def __init__(self, model: mujoco.MjModel, site: str, joints: list[str] | None = None, plane: str | None = None,
-                 rcond: float = DEFAULT_RCOND) -> None:
-        self.model = model
-        self.site = site
-        self.site_id = site_id(model, site)
-        self.joints: list[Joint] = path_joints(model, site) if joints is None else scalar_joints(model, joints)
-        self.lower = np.array([j.lower for j in self.joints])
-        self.upper = np.array([j.upper for j in self.joints])
-        self.limited = np.array([j.limited for j in self.joints])
-        self.adr = np.array([j.qpos_adr for j in self.joints])
-        self.jids = [joint_id(model, j.name) for j in self.joints]
-        if plane is not None and plane not in PLANE_ROWS:
-            raise ValueError(f"plane must be one of {', '.join(PLANE_ROWS)} or None, got {plane!r}")
-        self.rows = None if plane is None else list(PLANE_ROWS[plane])
-        self.plane = plane
-        self.rcond = check_rcond(rcond)
-        self.data = mujoco.MjData(model)
-
-    @property
-    def n(self) -> int:
-        return len(self.joints)
-
-    def _set(self, q) -> None:
-        self.data.qpos[self.adr] = q
-
-    def tip(self, q) -> np.ndarray:
-        """The site position in task coordinates (m): (x, z) for a planar task, else (x, y, z)."""
-        q = _vector("q", q, self.n, f"the {self.n} joints")
-        self._set(q)
-        mujoco.mj_kinematics(self.model, self.data)
-        p = self.data.site_xpos[self.site_id]
-        return p.copy() if self.rows is None else p[self.rows].copy()
-
-    def chain_points(self, q) -> np.ndarray:
-        """Every joint's anchor and then the site, in task coordinates (m), shape (n + 1, 2 or 3).
-
-        For a planar arm this is the drawing of the arm in its plane, base first.
-        """
-        q = _vector("q", q, self.n, f"the {self.n} joints")
-        self._set(q)
-        mujoco.mj_kinematics(self.model, self.data)
-        pts = np.vstack([self.data.xanchor[self.jids], self.data.site_xpos[self.site_id]])
-        return pts if self.rows is None else pts[:, self.rows]
-
-    def jacobian(self, q) -> np.ndarray:
-        """The task Jacobian at q (m/rad): 3 x n, or the 2 x n plane rows for a planar task."""
-        q = _vector("q", q, self.n, f"the {self.n} joints")
-        self._set(q)
-        J_pos, _ = site_jacobian(self.model, self.data, self.site, self.joints)
-        return J_pos if self.rows is None else J_pos[self.rows]
-
-    def projector(self, q) -> np.ndarray:
-        """N(q) = I - J⁺J of the task at q."""
-        return nullspace_projector(self.jacobian(q), self.rcond)
-
-    def correct(self, q, p_hold, iterations: int = 1, frozen=None) -> np.ndarray:
-        """q after ``iterations`` Newton steps q ← q + J⁺ (p_hold - p(q)) back onto the held tip.
-
-        The step is the minimum-norm joint change that removes the tip error to first order, so
-        it moves q perpendicular to the null space and leaves the self-motion itself alone.
-        ``frozen`` (bool per joint): joints that must not move (their columns of J are zeroed).
-        """
-        q = np.array(q, dtype=float)
-        for _ in range(iterations):
-            J = self.jacobian(q)
-            if frozen is not None:
-                J[:, frozen] = 0.0
-            q = q + np.linalg.pinv(J, rcond=1e-8) @ (p_hold - self.tip(q))
-        return q
-
-    def _inside(self, q) -> np.ndarray:
-        return ~self.limited | ((q >= self.lower) & (q <= self.upper))
-
-    def _walk(self, q0: np.ndarray, z: np.ndarray, h: float, s_max: float, correct: bool) -> tuple[list, list, str]:
-        p_hold = self.tip(q0)
-        Q, drift = [q0.copy()], [0.0]
-        q, d = q0.copy(), z.copy()
-        steps = math.floor(s_max / h + 1e-9)
-        for _ in range(steps):
-            d = self.projector(q) @ d
-            size = float(np.linalg.norm(d))
-            if size < 1e-9:
-                return Q, drift, "no null-space motion along this direction here"
-            d /= size
-            q_next = q + h * d
-            if correct:
-                q_next = self.correct(q_next, p_hold)
-            outside = ~self._inside(q_next)
-            if outside.any():
-                return Q, drift, f"{', '.join(self.joints[k].name for k in np.flatnonzero(outside))} reaches its limit"
-            q = q_next
-            Q.append(q.copy())
-            drift.append(float(np.linalg.norm(self.tip(q) - p_hold)))
-        return Q, drift, f"s_max = {s_max:g} rad reached"
-
-    def path(self, q_start, z, *, h: float = 0.02, s_max: float = math.pi, correct: bool = True,
-             both_ways: bool = True) -> SelfMotionPath:
-        """Integrate the self-motion from ``q_start`` along the null-space direction picked by z.
-
-        Each step: d ← N(q) d / |N(q) d| (starting from d = z, then following the previous d, so
-        the path goes on smoothly and never reverses), q ← q + h d, then with ``correct`` one
-        :meth:`correct` step back to the tip position at q_start. The path parameter s is the
-        joint-space length travelled (rad), negative for the way back along -z
-        (``both_ways``). A path ends at a joint limit or at |s| = s_max.
-        """
-        q_start, _ = check_q(self.joints, q_start)
-        z = _vector("z", z, self.n, f"the {self.n} joints")
-        if np.linalg.norm(z) == 0:
-            raise ValueError("z must be a non-zero joint direction")
-        h = _positive("h", h)
-        s_max = _positive("s_max", s_max)
-        Q_f, d_f, stop_f = self._walk(q_start, z, h, s_max, correct)
-        if both_ways:
-            Q_b, d_b, stop_b = self._walk(q_start, -z, h, s_max, correct)
-        else:
-            Q_b, d_b, stop_b = [q_start], [0.0], "not integrated"
-        Q = np.array(Q_b[:0:-1] + Q_f)
-        drift = np.array(d_b[:0:-1] + d_f)
-        s = h * np.arange(-(len(Q_b) - 1), len(Q_f))
-        return SelfMotionPath(s, Q, drift, self.tip(q_start), (stop_b, stop_f), correct, h)
-
-    def settle(self, q_start, gain: float = CENTRE_GAIN, steps: int = 200, *, correct: bool = True,
-               normalise: bool = False) -> np.ndarray:
-        """Keep centring the joints in the null space with the tip held: ``steps`` times
-        q ← q + N(q) b(q), b = k (q_c - q), each followed by a :meth:`correct` step.
-
-        This is what the projected bias would go on doing if the IK iteration did not stop at
-        its tolerance. N b need not point inwards for every joint (projecting mixes the joints):
-        a step that would carry a joint past its limit is shortened so that the joint stops on
-        it, and a joint on a limit that the step pushes outwards is held (its column of J is
-        zeroed, N recomputed, and the other joints do the null-space motion without it).
-        """
-        q, _ = check_q(self.joints, q_start)
-        p_hold = self.tip(q)
-        for _ in range(int(steps)):
-            b = joint_centring_bias(q, self.lower, self.upper, gain, normalise=normalise)
-            J = self.jacobian(q)
-            frozen = np.zeros(self.n, dtype=bool)
-            for _ in range(self.n):  # hold the joints that sit on a limit the step pushes them through
-                J_free = J.copy()
-                J_free[:, frozen] = 0.0
-                dq = nullspace_projector(J_free, self.rcond) @ b
-                dq[frozen] = 0.0
-                pushed = self.limited & ~frozen & (((q <= self.lower) & (dq < 0)) | ((q >= self.upper) & (dq > 0)))
-                if not pushed.any():
-                    break
-                frozen |= pushed
-            # a joint that the whole step would carry past its limit stops on it: shorten the step
-            with np.errstate(divide="ignore", invalid="ignore"):
-                room = np.where(dq > 0, (self.upper - q) / dq, np.where(dq < 0, (self.lower - q) / dq, np.inf))
-            room = np.where(self.limited, room, np.inf)
-            dq = dq * min(1.0, float(room.min()))
-            q = q + dq
-            if correct:
-                q = self.correct(q, p_hold, frozen=frozen)
-            q = np.where(self.limited, np.clip(q, self.lower, self.upper), q)
-        return q

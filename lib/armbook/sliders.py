@@ -18,7 +18,8 @@ import ipywidgets as widgets
 import mujoco
 import numpy as np
 
-from armbook.joints import Joint, get_q, scalar_joints, set_q
+from armbook.arm import ArmState
+from armbook.joints import Joint, get_q
 
 
 class ControlRangeError(ValueError):
@@ -95,7 +96,8 @@ class JointSliders:
         on_change: list[Callable[[np.ndarray], None]] | None = None,
     ) -> None:
         self.model, self.data, self.view = model, data, view
-        self.joints = scalar_joints(model, joint_names)
+        self.arm = ArmState(model, None, joint_names, data)
+        self.joints = self.arm.joints
         self.on_change = list(on_change or [])
         q0 = get_q(data, self.joints)
         self.sliders = {j.name: joint_slider(j, v) for j, v in zip(self.joints, q0)}
@@ -132,11 +134,9 @@ class JointSliders:
         if self._muted:
             return
         q = self.q
-        set_q(self.model, self.data, self.joints, q, clip=True)  # slider rounding may step past a limit
+        self.arm.update(q, clip=True)  # poses and Jacobians valid; slider rounding may step past a limit
         if self.view is not None:
             self.view.update()
-        else:
-            mujoco.mj_kinematics(self.model, self.data)
         for callback in self.on_change:
             callback(q)
 

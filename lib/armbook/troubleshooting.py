@@ -9,30 +9,24 @@ implementation usually is:
              q  = q + α Δq                             (no clipping, no step limit, no stall test)
 
 :func:`naive_ik` is that loop, and it records every iterate so that a notebook can print or
-plot what the joints did. The other helpers read from the model what the quick distance
-test needs (:func:`chain_lengths`), tell apart the different answers several starts give
-(:func:`distinct_configurations`), and draw the gallery's two small plots.
+plot what the joints did. :func:`distinct_configurations` tells apart the different answers
+several starts give. (The quick distance test's shoulder and lengths come from
+:func:`armbook.workspace.reach_bound`; the gallery's plots are in :mod:`armbook.demos.troubleshooting`.)
 
 Units: positions and lengths in m, hinge angles in rad.
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
-from matplotlib.figure import Figure
 
-from armbook._checks import finite_vector
-from armbook.frames import angle_difference
-from armbook.ik import path_joints
-from armbook.jacobian import site_jacobian
-from armbook.models import joint_id, site_id
-from armbook.plots import DPI, StaticFigure
+from armbook._checks import finite_matrix, finite_vector, float_array, positive_number, whole_number
+from armbook.arm import ArmState
 from armbook.singularity import dls_step, pinv_step
+from armbook.so3 import angle_difference
 
 STEPS = ("pinv", "dls")
 
@@ -96,26 +90,17 @@ def naive_ik(model: mujoco.MjModel, data: mujoco.MjData, target, *, site: str, q
     """
     if step not in STEPS:
         raise ValueError(f"step must be one of {', '.join(STEPS)}, got {step!r}")
-    if isinstance(iterations, bool) or not isinstance(iterations, (int, np.integer)) or iterations < 1:
-        raise ValueError(f"iterations must be a whole number >= 1, got {iterations!r}")
-    alpha = float(alpha)
-    if not (math.isfinite(alpha) and alpha > 0):
-        raise ValueError(f"alpha must be a finite number > 0, got {alpha}")
-    tol = float(tol)
-    if not (math.isfinite(tol) and tol > 0):
-        raise ValueError(f"tol must be a finite number > 0, got {tol}")
-    joints = path_joints(model, site)
+    iterations = whole_number("iterations", iterations)
+    alpha, tol = positive_number("alpha", alpha), positive_number("tol", tol)
+    arm = ArmState(model, site, data=data)
     p_target = finite_vector("target", target, 3)
-    q = finite_vector("q0", q0, len(joints)).copy()
-    sid = site_id(model, site)
-    adr = [j.qpos_adr for j in joints]
-    lower = np.array([j.lower for j in joints])
-    upper = np.array([j.upper for j in joints])
+    q = finite_vector("q0", q0, arm.n).copy()
+    lower, upper = arm.lower, arm.upper
     Q, E = [q.copy()], []
     for k in range(iterations + 1):
-        data.qpos[adr] = q
-        J_pos, _ = site_jacobian(model, data, site, joints)  # recomputes the kinematics first
-        e = p_target - data.site_xpos[sid]
+        arm.update_unchecked(q)  # no range check: the plain loop lets the joints go anywhere
+        J_pos, _ = arm.site_jacobian()
+        e = p_target - arm.site_position()
         E.append(float(np.linalg.norm(e)))
         if E[-1] < tol or k == iterations:
             break
@@ -124,40 +109,7 @@ def naive_ik(model: mujoco.MjModel, data: mujoco.MjData, target, *, site: str, q
         if clip:
             q = np.clip(q, lower, upper)
         Q.append(q.copy())
-    return NaiveRun(np.array(Q), np.array(E), tuple(j.name for j in joints), lower, upper, tol)
-
-
-# --- reading link lengths from the model ----------------------------------------------------
-
-
-def chain_lengths(model: mujoco.MjModel, site: str, from_joint: str) -> tuple[np.ndarray, list[float]]:
-    """(p_world_base, lengths): where the quick distance test measures from, and the link lengths.
-
-    ``p_world_base`` is the anchor of ``from_joint`` at the model's reference configuration
-    (qpos0), in m; ``lengths`` are the distances between the anchors of consecutive hinges on
-    the path from that joint to ``site``, and from the last anchor to the site (m). Each such
-    distance is fixed whatever the joints do (both points sit in one body), so by the
-    triangle inequality the site is never farther than their sum from the base anchor, as long
-    as that anchor itself stays put (true for a joint whose anchor lies on every earlier axis,
-    such as arm6's J2 on the J1 axis). Anchors that coincide (a spherical wrist) add no length
-    and are skipped. A slide joint on the way raises ValueError: its length is not fixed.
-    """
-    chain = path_joints(model, site)
-    names_ = [j.name for j in chain]
-    if from_joint not in names_:
-        joint_id(model, from_joint)  # unknown name: UnknownNameError naming the joints
-        raise ValueError(f"joint {from_joint!r} is not on the path to site {site!r} ({', '.join(names_)})")
-    rest = chain[names_.index(from_joint):]
-    slides = [j.name for j in rest if j.kind != "hinge"]
-    if slides:
-        raise ValueError(f"slide joint(s) {', '.join(slides)} between {from_joint!r} and {site!r}: "
-                         "a slide has no fixed length")
-    scratch = mujoco.MjData(model)
-    mujoco.mj_kinematics(model, scratch)
-    points = [scratch.xanchor[joint_id(model, j.name)].copy() for j in rest]
-    points.append(scratch.site_xpos[site_id(model, site)].copy())
-    steps = np.linalg.norm(np.diff(np.array(points), axis=0), axis=1)
-    return points[0], [float(s) for s in steps if s > 1e-12]
+    return NaiveRun(np.array(Q), np.array(E), arm.names, lower, upper, tol)
 
 
 # --- several answers to one question -------------------------------------------------------------
@@ -170,39 +122,10 @@ def distinct_configurations(Q, tol: float = 1e-3) -> list[np.ndarray]:
     after wrapping the difference into [-π, π) (J6 at +300° is J6 at -60°). Returns the first
     row of each group, in order of first appearance.
     """
-    Q = np.atleast_2d(np.asarray(Q, dtype=float))
-    if Q.ndim != 2 or Q.size == 0 or not np.all(np.isfinite(Q)):
-        raise ValueError(f"Q must be a non-empty, finite (N, n) array of joint vectors, got shape {Q.shape}")
-    if not (math.isfinite(tol) and tol > 0):
-        raise ValueError(f"tol must be a finite number > 0, got {tol}")
+    Q = finite_matrix("Q", np.atleast_2d(float_array("Q", Q)), "configurations x joints")
+    tol = positive_number("tol", tol)
     kept: list[np.ndarray] = []
     for q in Q:
         if not any(np.abs(angle_difference(q, k)).max() < tol for k in kept):
             kept.append(q.copy())
     return kept
-
-
-# --- the gallery's plots ---------------------------------------------------------------------
-
-
-def error_figure(panels: Mapping[str, Mapping[str, Sequence[float]]], *, tol: float | None = None,
-                 ylabel: str = "position error [m]", logy: bool = True) -> StaticFigure:
-    """One panel per entry of ``panels`` (title -> {label: values per iteration}), side by side."""
-    if not panels:
-        raise ValueError("panels must hold at least one panel")
-    fig = Figure(figsize=(4.0 * len(panels), 3.0), dpi=DPI, layout="constrained")
-    axes = fig.subplots(1, len(panels), squeeze=False)[0]
-    for ax, (title, curves) in zip(axes, panels.items()):
-        for label, values in curves.items():
-            y = np.asarray(values, dtype=float)
-            ax.plot(np.arange(len(y)), np.maximum(y, 1e-9) if logy else y, ".-", lw=1.3, ms=3, label=label)
-        if logy:
-            ax.set_yscale("log")
-        if tol is not None:
-            ax.axhline(tol, color="0.4", ls="--", lw=1)
-        ax.set_xlabel("iteration")
-        ax.set_ylabel(ylabel)
-        ax.set_title(title, fontsize=10)
-        ax.grid(True, lw=0.3)
-        ax.legend(fontsize=7)
-    return StaticFigure(fig, "; ".join(panels))

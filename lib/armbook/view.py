@@ -170,13 +170,14 @@ class MujocoView:
         return self.renderer.render()
 
     def update(self) -> None:
-        """Recompute kinematics from ``data.qpos``, render, and put the JPEG into :attr:`image`.
+        """Recompute kinematics (poses, and what Jacobians need) from ``data.qpos``, render, and put the JPEG into :attr:`image`.
 
         A failed render does not raise: the picture becomes a message saying what failed (and
         :attr:`error` holds it), so the reader sees it in the view itself; a warning also
         reaches the cell's output (or JupyterLab's Log Console, from a slider).
         """
         mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_comPos(self.model, self.data)  # so that an overlay may read Jacobians too
         mujoco.mj_camlight(self.model, self.data)
         try:
             pixels = self.frame()
@@ -235,17 +236,25 @@ def add_sphere(scene: mujoco.MjvScene, p_world, radius: float, rgba=(1.0, 0.2, 0
     )
 
 
-def add_arrow(scene: mujoco.MjvScene, p_from, p_to, width: float = 0.008, rgba=(0.1, 0.6, 1.0, 1.0)) -> None:
-    """Add an arrow from ``p_from`` to ``p_to`` (world, metres) to a filled scene."""
+def _add_connector(scene: mujoco.MjvScene, kind: mujoco.mjtGeom, p_from, p_to, width: float, rgba) -> None:
     p_from, p_to = np.asarray(p_from, float), np.asarray(p_to, float)
     if np.linalg.norm(p_to - p_from) < 1e-9:
         return
     geom = _next_geom(scene)
     if geom is None:
         return
-    mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_ARROW, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
-                        np.asarray(rgba, np.float32))
-    mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_ARROW, width, p_from, p_to)
+    mujoco.mjv_initGeom(geom, kind, np.zeros(3), np.zeros(3), np.eye(3).ravel(), np.asarray(rgba, np.float32))
+    mujoco.mjv_connector(geom, kind, width, p_from, p_to)
+
+
+def add_arrow(scene: mujoco.MjvScene, p_from, p_to, width: float = 0.008, rgba=(0.1, 0.6, 1.0, 1.0)) -> None:
+    """Add an arrow from ``p_from`` to ``p_to`` (world, metres) to a filled scene."""
+    _add_connector(scene, mujoco.mjtGeom.mjGEOM_ARROW, p_from, p_to, width, rgba)
+
+
+def add_line(scene: mujoco.MjvScene, p_from, p_to, radius: float, rgba) -> None:
+    """Add a thin capsule (a line segment of ``radius`` m) from ``p_from`` to ``p_to`` (world, m)."""
+    _add_connector(scene, mujoco.mjtGeom.mjGEOM_CAPSULE, p_from, p_to, radius, rgba)
 
 
 # --- the no-GL fallback -------------------------------------------------------------------

@@ -104,3 +104,62 @@ def raster_2link(n_steps: int, q_lower=(-math.pi, -math.pi), q_upper=(math.pi, m
     q1 = lo[0] + (hi[0] - lo[0]) * (1 - np.abs(((s * turns) % 2) - 1))  # triangle wave
     q2 = lo[1] + (hi[1] - lo[1]) * s
     return np.column_stack([q1, q2])
+
+
+# --- any arm: how far the tool can be from the shoulder ---------------------------------------
+
+
+@dataclass(frozen=True)
+class ReachBound:
+    """The sphere around the shoulder that holds every position the tool can reach.
+
+    ``joint``: the "shoulder", the last joint on the chain whose anchor stays put whatever the
+    joints before it do (arm6: J2, which lies on the J1 axis); ``p_world``: that anchor (m);
+    ``lengths``: the fixed distances (m) from it along the chain, anchor to anchor and then to
+    the site (each pair of points sits in one body), plus the travel of any slide joint. By
+    the triangle inequality the site is never farther than ``radius`` = their sum from
+    ``p_world``, whatever the joints do.
+    """
+
+    joint: str
+    p_world: np.ndarray
+    lengths: tuple[float, ...]
+
+    @property
+    def radius(self) -> float:
+        """The reach from the shoulder, sum of :attr:`lengths` (m)."""
+        return float(sum(self.lengths))
+
+    def distance(self, p_target) -> float:
+        """|p_target - p_shoulder| (m)."""
+        return float(np.linalg.norm(finite_vector("p_target", p_target, 3) - self.p_world))
+
+    def quick_test(self, p_target) -> QuickVerdict:
+        """:func:`quick_distance_test` of ``p_target`` from the shoulder with these lengths."""
+        return quick_distance_test(p_target, self.p_world, self.lengths)
+
+
+def reach_bound(model, site: str = "end_effector") -> ReachBound:
+    """The :class:`ReachBound` of the chain from the world to ``site``, read from the model.
+
+    The shoulder is found by moving the chain to qpos0 (clipped into the limits) and three
+    seeded random in-limit configurations: it is the last joint whose anchor is the same in
+    all of them. Every joint on the path counts.
+    """
+    from armbook.arm import ArmState  # the planar closed forms above need no MuJoCo
+
+    arm = ArmState(model, site)
+    rng = np.random.default_rng(0)
+    configurations = [np.clip(np.zeros(arm.n), arm.lower, arm.upper), *rng.uniform(arm.lower, arm.upper, (3, arm.n))]
+    anchors, sites = [], []
+    for q in configurations:
+        arm.update(q)
+        anchors.append(arm.joint_anchors())
+        sites.append(arm.site_position())
+    k = 0
+    while k + 1 < arm.n and all(np.allclose(A[k + 1], anchors[0][k + 1], atol=1e-9) for A in anchors):
+        k += 1
+    points = np.vstack([anchors[0][k:], sites[0]])
+    steps = [float(s) for s in np.linalg.norm(np.diff(points, axis=0), axis=1) if s > 1e-12]
+    slides = [max(abs(j.lower), abs(j.upper)) for j in arm.joints[k:] if j.kind == "slide"]
+    return ReachBound(arm.names[k], anchors[0][k].copy(), tuple(steps + slides))

@@ -1,37 +1,32 @@
-"""The workspace of a 6-axis arm, measured by sampling: reach, slices, voxels and holes.
+"""The workspace of a 6-axis arm, measured by sampling: reach, slices and voxels.
 
 There is no closed form like the 2-link annulus, so the workspace is mapped by drawing many
 joint configurations q, computing the tool position p_world = FK(q) for each (batched, see
-:meth:`armbook.fk.KinematicChain.fk_batch`) and looking at the cloud of points:
+:mod:`armbook.fk_batch`) and looking at the cloud of points:
 
 * :func:`reach_statistics`: distances r = |p_world - p_base| (m), heights, and how many
   points lie within a given sphere (the quick distance test's);
-* :func:`slice_mask` and :func:`density_grid`: a thin slab of the cloud and its 2-D histogram;
+* :func:`slice_mask`, :func:`density_grid` and :func:`slab_grid`: a thin slab of the cloud and
+  its 2-D histogram, and :func:`compare_map` to compare two clouds cell by cell;
 * :func:`occupancy` and :func:`hole_report`: the cloud as voxels, and the voxels that the arm
-  without joint limits reaches but the real arm never does;
-* :func:`reach_by_direction`: the farthest sample in each direction from a centre, which
-  shows where the outer boundary is dented.
+  without joint limits reaches but the real arm never does.
 
 Comparing two clouds is only fair when both are sampled equally densely in joint space.
 :func:`sample_workspace` therefore draws one set of configurations with every hinge uniform
 over a full turn and marks the ones that fall inside the joint ranges
 (:func:`wrap_into_limits`): the in-limit points are then a subset of the no-limit points,
-drawn with the same density. All lengths are in metres, angles in radians unless a name
-says ``_deg``.
+drawn with the same density. All lengths are in metres, angles in radians.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector, positive_length
+from armbook._checks import finite_matrix, finite_number, finite_vector, point_cloud, positive_length, whole_number
 from armbook.fk import KinematicChain
-from armbook.models import body_id
 
 _AXES = {"x": 0, "y": 1, "z": 2}
 
@@ -42,23 +37,8 @@ _INDEX_SPAN = 1 << 21
 #: Distances this close (m) to a sphere's radius count as inside it (round-off in FK).
 RADIUS_TOL = 1e-9
 
-
-# --- input checks ----------------------------------------------------------------------------
-
-
-def _points(name: str, p) -> np.ndarray:
-    """``p`` as an (N, 3) float array with N >= 1 and no NaN or inf."""
-    try:
-        p = np.asarray(p, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be an (N, 3) array of positions in m, got {type(p).__name__}") from None
-    if p.ndim != 2 or p.shape[1] != 3:
-        raise ValueError(f"{name} must have shape (N, 3), got shape {p.shape}")
-    if p.shape[0] == 0:
-        raise ValueError(f"{name} holds no points")
-    if not np.all(np.isfinite(p)):
-        raise ValueError(f"{name} must be finite; it contains NaN or inf")
-    return p
+#: Categories of a :func:`compare_map` cell.
+NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED = range(5)
 
 
 def _axis(axis) -> int:
@@ -68,14 +48,6 @@ def _axis(axis) -> int:
     if isinstance(axis, (int, np.integer)) and not isinstance(axis, bool) and 0 <= int(axis) <= 2:
         return int(axis)
     raise ValueError(f"axis must be 'x', 'y', 'z' or 0, 1, 2, got {axis!r}")
-
-
-def _count(name: str, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be a whole number, got {value!r}")
-    if value < 1:
-        raise ValueError(f"{name} must be at least 1, got {value}")
-    return int(value)
 
 
 # --- sampling ---------------------------------------------------------------------------------
@@ -88,15 +60,9 @@ def wrap_into_limits(Q, lower, upper) -> tuple[np.ndarray, np.ndarray]:
     limits when q'_i <= upper_i for every joint i (a joint whose range spans a full turn or
     more accepts every angle). Returns (Q_wrapped (N, n), inside (N,) bool). Angles in rad.
     """
-    Q = np.asarray(Q, dtype=float)
-    lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
-    if Q.ndim != 2:
-        raise ValueError(f"Q must have shape (N, n), got shape {Q.shape}")
-    if lower.shape != (Q.shape[1],) or upper.shape != (Q.shape[1],):
-        raise ValueError(f"lower and upper must have shape ({Q.shape[1]},), got {lower.shape} and {upper.shape}")
-    for name, v in (("Q", Q), ("lower", lower), ("upper", upper)):
-        if not np.all(np.isfinite(v)):
-            raise ValueError(f"{name} must be finite; it contains NaN or inf")
+    Q = finite_matrix("Q", Q, "configurations x joints")
+    n = Q.shape[1]
+    lower, upper = finite_vector("lower", lower, n, f"Q's {n} columns"), finite_vector("upper", upper, n, f"Q's {n} columns")
     if np.any(upper < lower):
         raise ValueError(f"every upper limit must be >= its lower limit, got lower {lower} and upper {upper}")
     Q_wrapped = lower + np.mod(Q - lower, 2 * np.pi)
@@ -143,7 +109,7 @@ def sample_workspace(chain: KinematicChain, n: int, seed: int) -> WorkspaceSampl
     (per radian of every joint) as the no-limit rows, so the two point clouds can be compared
     cell by cell. Expect a fraction Π_i min(1, (upper_i - lower_i) / 2π) of rows in limits.
     """
-    n = _count("n", n)
+    n = whole_number("n", n)
     if any(j.kind != "hinge" for j in chain.joints):
         raise ValueError("sample_workspace needs a chain of hinges only; "
                          f"got {', '.join(f'{j.name} ({j.kind})' for j in chain.joints)}")
@@ -158,6 +124,7 @@ def expected_in_limit_fraction(chain: KinematicChain) -> float:
     """Π_i min(1, (upper_i - lower_i) / 2π): the share of uniform full-turn draws inside the ranges."""
     spans = np.minimum(1.0, (chain.upper - chain.lower) / (2 * np.pi))
     return float(np.prod(spans))
+
 
 
 # --- reach ------------------------------------------------------------------------------------
@@ -187,7 +154,7 @@ class ReachStats:
 
 def radial_distance(p_world, p_base) -> np.ndarray:
     """r_k = |p_k - p_base| in m for an (N, 3) cloud and one base point, shape (N,)."""
-    p_world = _points("p_world", p_world)
+    p_world = point_cloud("p_world", p_world)
     p_base = finite_vector("p_base", p_base, 3)
     return np.linalg.norm(p_world - p_base, axis=1)
 
@@ -213,48 +180,13 @@ def reach_statistics(p_world, p_base, radius: float | None = None,
                       float(p_world[:, 2].min()), float(p_world[:, 2].max()), radius, within)
 
 
-@dataclass(frozen=True)
-class DirectionReach:
-    """Largest sampled distance r_max (m) per direction cell around a centre, and sample counts.
-
-    Cells are equal in solid angle: rows split sin(elevation) in [-1, 1] evenly, columns split
-    the azimuth atan2(dy, dx) in [-π, π) evenly. ``r_max`` is 0 where a cell has no sample.
-    """
-
-    r_max: np.ndarray  # (n_elevation, n_azimuth)
-    counts: np.ndarray  # (n_elevation, n_azimuth)
-
-    @property
-    def sin_elevation_edges(self) -> np.ndarray:
-        return np.linspace(-1.0, 1.0, self.r_max.shape[0] + 1)
-
-    @property
-    def azimuth_edges(self) -> np.ndarray:
-        return np.linspace(-np.pi, np.pi, self.r_max.shape[1] + 1)
-
-
-def reach_by_direction(p_world, centre, n_elevation: int = 18, n_azimuth: int = 36) -> DirectionReach:
-    """The farthest point of the cloud in each of n_elevation x n_azimuth equal-area directions."""
-    n_elevation, n_azimuth = _count("n_elevation", n_elevation), _count("n_azimuth", n_azimuth)
-    d = _points("p_world", p_world) - finite_vector("centre", centre, 3)
-    r = np.linalg.norm(d, axis=1)
-    safe = np.where(r > 0, r, 1.0)
-    i = np.clip(((d[:, 2] / safe + 1) / 2 * n_elevation).astype(np.int64), 0, n_elevation - 1)
-    j = np.clip(((np.arctan2(d[:, 1], d[:, 0]) + np.pi) / (2 * np.pi) * n_azimuth).astype(np.int64), 0, n_azimuth - 1)
-    cell = i * n_azimuth + j
-    r_max = np.zeros(n_elevation * n_azimuth)
-    np.maximum.at(r_max, cell, r)
-    counts = np.bincount(cell, minlength=n_elevation * n_azimuth)
-    return DirectionReach(r_max.reshape(n_elevation, n_azimuth), counts.reshape(n_elevation, n_azimuth))
-
-
 # --- slices and 2-D densities -----------------------------------------------------------------
 
 
 def slice_mask(p_world, axis, value: float, half_width: float) -> np.ndarray:
     """Which points lie in the slab |p[axis] - value| < half_width (m): a bool array of shape (N,)."""
-    p_world = _points("p_world", p_world)
-    value = float(finite_vector("value", [value], 1)[0])
+    p_world = point_cloud("p_world", p_world)
+    value = finite_number("value", value, "m")
     half_width = positive_length("half_width", half_width)
     return np.abs(p_world[:, _axis(axis)] - value) < half_width
 
@@ -290,7 +222,10 @@ def density_grid(p_world, plane: Sequence[str] = ("x", "z"), bins=72, range=None
     on the upper edge goes into the last cell and points outside the range are not counted,
     so counts.sum() is the number of points inside the range.
     """
-    p_world = _points("p_world", p_world)
+    if range is not None and np.shape(p_world)[:1] == (0,):  # an empty slab: all counts 0
+        p_world = np.empty((0, 3))
+    else:
+        p_world = point_cloud("p_world", p_world)
     if isinstance(plane, str) or len(plane) != 2:
         raise ValueError(f"plane must be a pair of axis names such as ('x', 'z'), got {plane!r}")
     a, b = _axis(plane[0]), _axis(plane[1])
@@ -299,7 +234,7 @@ def density_grid(p_world, plane: Sequence[str] = ("x", "z"), bins=72, range=None
     nb = (bins, bins) if isinstance(bins, (int, np.integer)) and not isinstance(bins, bool) else tuple(bins)
     if len(nb) != 2:
         raise ValueError(f"bins must be an int or a pair of ints, got {bins!r}")
-    nb = tuple(_count("bins", v) for v in nb)
+    nb = tuple(whole_number("bins", v) for v in nb)
     if range is None:
         range = [(p_world[:, k].min(), p_world[:, k].max()) for k in (a, b)]
     limits = np.asarray(range, dtype=float)
@@ -323,6 +258,35 @@ def density_grid(p_world, plane: Sequence[str] = ("x", "z"), bins=72, range=None
     counts = np.bincount(flat, minlength=nb[0] * nb[1]).reshape(nb)
     names = ("x", "y", "z")
     return DensityGrid(counts, edges[0], edges[1], (names[a], names[b]))
+
+def slab_grid(p_world, plane: Sequence[str], value: float, half_width: float, bins=72, range=None) -> DensityGrid:
+    """:func:`density_grid` of the points in the slab |p[normal] - value| < half_width across ``plane``."""
+    normal = ({"x", "y", "z"} - set(plane)).pop()
+    p_world = point_cloud("p_world", p_world)
+    inside = slice_mask(p_world, normal, value, half_width)
+    return density_grid(p_world[inside], plane, bins, range)
+
+
+def probability_density(grid: DensityGrid, n_total: int, half_width: float) -> np.ndarray:
+    """counts / (n_total · cell area · slab thickness): the tool position's probability density in 1/m³."""
+    return grid.counts / (whole_number("n_total", n_total) * grid.cell_area * 2 * positive_length("half_width", half_width))
+
+
+def compare_map(limited: DensityGrid, unlimited: DensityGrid, min_count: int) -> np.ndarray:
+    """Per cell one of NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED: which of two clouds reach it.
+
+    LOST: at least ``min_count`` samples without limits and none with; UNSURE: some samples
+    without limits, fewer than ``min_count``, and none with (too few to tell).
+    """
+    if limited.counts.shape != unlimited.counts.shape:
+        raise ValueError(f"the grids differ in shape: {limited.counts.shape} and {unlimited.counts.shape}")
+    a, b = limited.counts > 0, unlimited.counts > 0
+    out = np.full(limited.counts.shape, NEITHER)
+    out[a & b] = BOTH
+    out[~a & b] = UNSURE
+    out[~a & (unlimited.counts >= whole_number("min_count", min_count))] = LOST
+    out[a & ~b] = ONLY_LIMITED
+    return out
 
 
 # --- voxels and holes -------------------------------------------------------------------------
@@ -363,7 +327,7 @@ class Occupancy:
 
 def occupancy(p_world, voxel: float, origin=(0.0, 0.0, 0.0)) -> Occupancy:
     """Bin an (N, 3) cloud into cubes of edge ``voxel`` (m) anchored at ``origin`` and count per cube."""
-    p_world = _points("p_world", p_world)
+    p_world = point_cloud("p_world", p_world)
     voxel = positive_length("voxel", voxel)
     origin = finite_vector("origin", origin, 3)
     ijk = np.floor((p_world - origin) / voxel)
@@ -423,126 +387,9 @@ def hole_report(limited: Occupancy, unlimited: Occupancy, min_count: int = 1) ->
     if limited.voxel != unlimited.voxel or not np.array_equal(limited.origin, unlimited.origin):
         raise ValueError(f"both occupancies need the same grid; got voxels {limited.voxel} and {unlimited.voxel} m, "
                          f"origins {limited.origin} and {unlimited.origin}")
-    min_count = _count("min_count", min_count)
+    min_count = whole_number("min_count", min_count)
     considered = unlimited.codes[unlimited.counts >= min_count]
     holes = considered[~np.isin(considered, limited.codes, assume_unique=True)]
     unexpected = int((~np.isin(limited.codes, unlimited.codes, assume_unique=True)).sum())
     return HoleReport(limited.voxel, min_count, limited.n_cells, unlimited.n_cells, int(considered.size),
                       int(holes.size), unexpected, holes)
-
-
-def ball_voxel_count(centre, radius: float, voxel: float, origin=(0.0, 0.0, 0.0)) -> int:
-    """How many voxels of the grid a solid ball (centre, radius in m) touches: the exact answer
-    :func:`occupancy` would give for a perfectly sampled ball."""
-    centre = finite_vector("centre", centre, 3)
-    radius, voxel = positive_length("radius", radius), positive_length("voxel", voxel)
-    origin = finite_vector("origin", origin, 3)
-    lo = np.floor((centre - radius - origin) / voxel).astype(int)
-    hi = np.floor((centre + radius - origin) / voxel).astype(int)
-    axes = [origin[k] + voxel * np.arange(lo[k], hi[k] + 1) for k in range(3)]
-    # per axis, the distance from the centre to the nearest point of each voxel's interval
-    gaps = [np.maximum(0.0, np.maximum(a - centre[k], centre[k] - (a + voxel))) for k, a in enumerate(axes)]
-    d2 = gaps[0][:, None, None] ** 2 + gaps[1][None, :, None] ** 2 + gaps[2][None, None, :] ** 2
-    return int((d2 < radius**2).sum())
-
-
-# --- points fixed to the tool's body, orientation ---------------------------------------------
-
-
-def body_point_from_site(chain: KinematicChain, p_world_site, R_world_site, p_body_point=(0.0, 0.0, 0.0)) -> np.ndarray:
-    """World positions (N, 3) of a point fixed in the site's body, from the site's poses.
-
-    p_world_point = p_world_site + R_world_site · R_body_siteᵀ · (p_body_point - p_body_site).
-    With the default p_body_point = 0 it is the body's origin: for arm6's ``end_effector``
-    (on link6) that is the wrist centre, where J4, J5 and J6 meet.
-    """
-    p_world_site = _points("p_world_site", p_world_site)
-    R_world_site = np.asarray(R_world_site, dtype=float)
-    if R_world_site.shape != (p_world_site.shape[0], 3, 3):
-        raise ValueError(f"R_world_site must have shape ({p_world_site.shape[0]}, 3, 3), got {R_world_site.shape}")
-    if not np.all(np.isfinite(R_world_site)):
-        raise ValueError("R_world_site must be finite; it contains NaN or inf")
-    p_body_point = finite_vector("p_body_point", p_body_point, 3)
-    p_site_point = chain.R_body_site.T @ (p_body_point - chain.p_body_site)
-    return p_world_site + R_world_site @ p_site_point
-
-
-def body_origin_chain(chain: KinematicChain) -> KinematicChain:
-    """The same chain, ending at the origin of the site's body instead of at the site.
-
-    Its :meth:`~armbook.fk.KinematicChain.fk_batch` gives that origin's position for many
-    configurations without computing rotations (for arm6's ``end_effector``: the wrist
-    centre). The result names no real site, so :func:`armbook.fk.fk_mujoco` does not apply.
-    """
-    if not isinstance(chain, KinematicChain):
-        raise TypeError(f"chain must be a KinematicChain, got {type(chain).__name__}")
-    return dataclasses.replace(chain, site=f"origin of body {chain.links[-1].body}",
-                               p_body_site=np.zeros(3), R_body_site=np.eye(3))
-
-
-def angle_to_radial_deg(p_world, d_world, centre) -> np.ndarray:
-    """Angle (deg) between each direction d_k and the outward radial direction (p_k - centre)/|p_k - centre|.
-
-    0 deg: the tool points straight away from the centre; 180 deg: straight back at it.
-    """
-    p_world = _points("p_world", p_world)
-    d_world = _points("d_world", d_world)
-    if d_world.shape != p_world.shape:
-        raise ValueError(f"d_world must have the shape of p_world {p_world.shape}, got {d_world.shape}")
-    radial = p_world - finite_vector("centre", centre, 3)
-    norms = np.linalg.norm(radial, axis=1) * np.linalg.norm(d_world, axis=1)
-    if np.any(norms == 0):
-        raise ValueError("a point sits exactly on the centre or a direction is zero: the angle is undefined")
-    cos = np.einsum("ij,ij->i", radial, d_world) / norms
-    return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
-
-
-# --- collisions ---------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class CollisionFlags:
-    """Per configuration: does the arm touch the floor, and does it touch itself (or its pedestal)?"""
-
-    floor: np.ndarray
-    self_contact: np.ndarray
-
-    @property
-    def free(self) -> np.ndarray:
-        """Configurations with neither kind of contact."""
-        return ~(self.floor | self.self_contact)
-
-
-def collision_flags(model: mujoco.MjModel, data: mujoco.MjData, chain: KinematicChain, Q,
-                    ignore_bodies: Sequence[str] = ("block",)) -> CollisionFlags:
-    """Run MuJoCo's collision detection at each configuration of the chain's joints.
-
-    For each row of Q (rad) the joints are set in ``data`` (overwriting its state), then
-    ``mj_kinematics`` and ``mj_collision`` run. A contact between a world geom (the floor) and
-    an arm body sets ``floor``; one between two arm bodies (the pedestal counts as arm) sets
-    ``self_contact``. Bodies in ``ignore_bodies`` (the loose block) are left out. MuJoCo
-    already skips parent-child pairs and the model's <exclude> pairs.
-    """
-    Q = np.asarray(Q, dtype=float)
-    if Q.ndim != 2 or Q.shape[1] != chain.n:
-        raise ValueError(f"Q must have shape (N, {chain.n}), got shape {Q.shape}")
-    if not np.all(np.isfinite(Q)):
-        raise ValueError("Q must be finite; it contains NaN or inf")
-    ignored = {body_id(model, name) for name in ignore_bodies}
-    adr = np.array([j.qpos_adr for j in chain.joints])
-    geom_body = model.geom_bodyid
-    floor = np.zeros(Q.shape[0], dtype=bool)
-    self_contact = np.zeros(Q.shape[0], dtype=bool)
-    for k, q in enumerate(Q):
-        data.qpos[adr] = q
-        mujoco.mj_kinematics(model, data)
-        mujoco.mj_collision(model, data)
-        for c in data.contact[: data.ncon]:
-            b1, b2 = int(geom_body[c.geom1]), int(geom_body[c.geom2])
-            if b1 in ignored or b2 in ignored:
-                continue
-            if b1 == 0 or b2 == 0:
-                floor[k] = True
-            else:
-                self_contact[k] = True
-    return CollisionFlags(floor, self_contact)

@@ -16,38 +16,22 @@ import mujoco
 import numpy as np
 
 from armbook.anatomy import axis_angle_deg
-from armbook.demo import Demo
+from armbook.arm import ArmState
+from armbook.interactive import Demo
 from armbook.frames import Pose, site_pose
-from armbook.joints import get_q, scalar_joints, set_hinges_deg, set_q
-from armbook.models import joint_id, load
+from armbook.joints import get_q
+from armbook.models import joint_id
 from armbook.sliders import JointSliders
-from armbook.view import MujocoView
+from armbook.view import MujocoView, add_line
 
-ARM_JOINTS = ("j1", "j2", "j3", "j4", "j5", "j6")
 FINGERS = ("finger_left", "finger_right")
 TCP_SITE = "end_effector"
-
-#: The explorer's starting pose (degrees): shoulder leaning forward, wrist pitched down,
-#: so that the three wrist axes are visibly different lines.
-HOME_DEG = {"j1": 0.0, "j2": -20.0, "j3": 10.0, "j4": 0.0, "j5": -40.0, "j6": 0.0}
 
 #: Colours of the drawn wrist axes (RGBA): J4 magenta, J5 green, J6 blue.
 WRIST_AXIS_RGBA = {"j4": (0.85, 0.15, 0.75, 1.0), "j5": (0.10, 0.65, 0.15, 1.0), "j6": (0.10, 0.35, 0.95, 1.0)}
 
 
 # --- drawing the wrist axes -----------------------------------------------------------------
-
-
-def add_line(scene: mujoco.MjvScene, p_from, p_to, radius: float, rgba) -> None:
-    """Add a thin capsule from ``p_from`` to ``p_to`` (world, m) to a filled scene."""
-    if scene.ngeom >= scene.maxgeom:
-        return
-    geom = scene.geoms[scene.ngeom]
-    scene.ngeom += 1
-    mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
-                        np.asarray(rgba, np.float32))
-    mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, radius,
-                         np.asarray(p_from, float), np.asarray(p_to, float))
 
 
 def joint_axes_overlay(model: mujoco.MjModel, data: mujoco.MjData, colours: Mapping[str, Sequence[float]],
@@ -86,7 +70,8 @@ class GripperSlider:
                  finger_names: Sequence[str] = FINGERS,
                  on_change: list[Callable[[float], None]] | None = None) -> None:
         self.model, self.data, self.view = model, data, view
-        self.joints = scalar_joints(model, list(finger_names))
+        self.fingers = ArmState(model, None, list(finger_names), data)
+        self.joints = self.fingers.joints
         not_slides = [j.name for j in self.joints if j.kind != "slide"]
         if not_slides:
             raise ValueError(f"a gripper is driven by slide joints; {', '.join(not_slides)} are not slides")
@@ -101,9 +86,9 @@ class GripperSlider:
             tooltip="opening of each finger (both move together)",
         )
         self.slider.observe(self._moved, names="value")
-        self._bodies = [int(model.jnt_bodyid[joint_id(model, j.name)]) for j in self.joints]
-        self._jids = [joint_id(model, j.name) for j in self.joints]
-        set_q(model, data, self.joints, [w0] * len(self.joints))
+        self._jids = list(self.fingers.joint_ids)
+        self._bodies = [int(model.jnt_bodyid[j]) for j in self._jids]
+        self.fingers.update([w0] * len(self.joints))
 
     @property
     def opening(self) -> float:
@@ -131,11 +116,9 @@ class GripperSlider:
 
     def _moved(self, change=None) -> None:
         w = self.opening
-        set_q(self.model, self.data, self.joints, [w] * len(self.joints), clip=True)
+        self.fingers.update([w] * len(self.joints), clip=True)
         if self.view is not None:
             self.view.update()
-        else:
-            mujoco.mj_kinematics(self.model, self.data)
         for callback in self.on_change:
             callback(w)
 
@@ -172,18 +155,16 @@ class ExplorerDemo(Demo):
         self.panel, self.gripper = panel, gripper
 
 
-def arm_explorer(home_deg: Mapping[str, float] | None = None, opening: float = 0.015,
+def arm_explorer(keyframe: str = "home", opening: float = 0.015,
                  show_wrist_axes: bool = True, width: int = 480, height: int = 360) -> ExplorerDemo:
     """The 6-axis arm with sliders for j1..j6 (deg) and the gripper (m), and a live TCP readout.
 
-    ``home_deg`` is the starting pose of the arm joints in degrees (missing joints: 0); the
-    fingers start ``opening`` metres out. Out-of-range values raise JointRangeError.
+    The arm starts at the model's ``keyframe`` (default "home"); the fingers start ``opening``
+    metres out (out of their range: JointRangeError).
     """
-    model, data = load("arm6")
-    arm = scalar_joints(model, list(ARM_JOINTS))
-    set_hinges_deg(model, data, arm, dict(HOME_DEG if home_deg is None else home_deg))
-    set_q(model, data, scalar_joints(model, list(FINGERS)), [opening] * len(FINGERS))
-    mujoco.mj_kinematics(model, data)
+    arm = ArmState.load("arm6", keyframe=keyframe)
+    model, data = arm.model, arm.data
+    ArmState(model, None, list(FINGERS), data).update([opening] * len(FINGERS))
 
     overlays = [joint_axes_overlay(model, data, WRIST_AXIS_RGBA)] if show_wrist_axes else []
     view = MujocoView(model, data, camera="iso", width=width, height=height, overlays=overlays)
@@ -198,7 +179,7 @@ def arm_explorer(home_deg: Mapping[str, float] | None = None, opening: float = 0
                          f"{gripper.pad_gap():.4f} m")
         readout.value = tcp_readout_html(site_pose(model, data, TCP_SITE), notes)
 
-    panel = JointSliders(model, data, view=view, joint_names=list(ARM_JOINTS), on_change=[refresh])
+    panel = JointSliders(model, data, view=view, joint_names=list(arm.names), on_change=[refresh])
     gripper = GripperSlider(model, data, view=view, on_change=[refresh])
     view.update()
     refresh()

@@ -8,10 +8,11 @@ import math
 import ipywidgets as widgets
 import numpy as np
 
-from armbook.demo import Demo
+from armbook.interactive import Demo
 from armbook.dh import dh_frames_world, dh_table_from_model
-from armbook.fk import fk_2link
-from armbook.frames import make_transform, rot_y, transform_point
+from armbook.planar import fk_2link
+from armbook.frames import make_transform, transform_point
+from armbook.so3 import rot_y
 from armbook.joints import get_q
 from armbook.models import load, site_id
 from armbook.plots import FigureView, xz_plane_axes

@@ -1,7 +1,7 @@
 """Demos for the pose-and-frames chapter: move and turn the arm's base, watch the frames follow.
 
 The world frame stays put; the base frame moves with the sliders (through
-:class:`armbook.frames.MovableBase`); the tool frame rides on the end effector. A pick
+:class:`armbook.base.MovableBase`); the tool frame rides on the end effector. A pick
 point defined in *base* coordinates moves with the base, so its world coordinates change
 while its base coordinates do not.
 """
@@ -14,9 +14,9 @@ import ipywidgets as widgets
 import mujoco
 import numpy as np
 
-from armbook.demo import Demo
+from armbook.arm import ArmState
+from armbook.base import MovableBase
 from armbook.frames import (
-    MovableBase,
     format_matrix,
     format_vector,
     invert_transform,
@@ -24,16 +24,11 @@ from armbook.frames import (
     transform_point,
     xyz_yaw_transform,
 )
-from armbook.joints import scalar_joints, set_q
-from armbook.models import load, name_to_id
+from armbook.interactive import Demo
+from armbook.models import name_to_id
 from armbook.sliders import value_slider
+from armbook.studies.ch02_pose_and_frames import HOVER_KEYFRAME, PICK_POS_BASE
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
-
-#: The chapter's pick point, in the base frame (m): the block's centre, 0.02 m above the floor.
-PICK_POS_BASE = (-0.18, -0.30, 0.02)
-
-#: A configuration with the tool pointing straight down, about 0.31 m above the pick point (deg).
-HOVER_Q_DEG = (59.0, -20.0, -10.0, 0.0, -60.0, 0.0)
 
 AXIS_COLOURS = ((0.9, 0.1, 0.1, 1.0), (0.1, 0.75, 0.1, 1.0), (0.1, 0.3, 0.95, 1.0))  # x red, y green, z blue
 
@@ -67,7 +62,7 @@ def _matrix_html(T) -> str:
     return f"<pre style='margin:2px 0;line-height:1.15'>{format_matrix(T)}</pre>"
 
 
-def base_frames_explorer(q_deg=HOVER_Q_DEG, pick_base=PICK_POS_BASE, camera: FreeCamera | None = None,
+def base_frames_explorer(keyframe: str = HOVER_KEYFRAME, pick_base=PICK_POS_BASE, camera: FreeCamera | None = None,
                          width: int = 400, height: int = 300) -> Demo:
     """arm6 with a movable base: sliders for base x, y (m), yaw (deg) and joint j1 (deg).
 
@@ -76,13 +71,12 @@ def base_frames_explorer(q_deg=HOVER_Q_DEG, pick_base=PICK_POS_BASE, camera: Fre
     in base coordinates (fixed) and world coordinates (moving), the TCP in both, and T_world_base.
     The pedestal and the turret are drawn translucent so that the frames at their centre show.
     """
-    model, data = load("arm6")
-    joints = scalar_joints(model, [f"j{k}" for k in range(1, 7)])
-    set_q(model, data, joints, np.radians(np.asarray(q_deg, float)))
+    arm = ArmState.load("arm6", keyframe=keyframe)
+    model, data = arm.model, arm.data
     base = MovableBase(model)
     tool = "end_effector"
     p_pick_base = np.asarray(pick_base, float)
-    j1 = joints[0]
+    j1 = arm.joints[0]
     state = {}
 
     def frames_overlay(scene: mujoco.MjvScene) -> None:
@@ -98,7 +92,7 @@ def base_frames_explorer(q_deg=HOVER_Q_DEG, pick_base=PICK_POS_BASE, camera: Fre
         "x": value_slider("base x [m]", 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
         "y": value_slider("base y [m]", 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
         "yaw": value_slider("base yaw [deg]", 0.0, -180.0, 180.0, 1.0, ".0f", label_width="90px"),
-        "j1": value_slider("j1 [deg]", q_deg[0], math.degrees(j1.lower), math.degrees(j1.upper), 1.0, ".0f",
+        "j1": value_slider("j1 [deg]", round(math.degrees(arm.q[0]), 9), math.degrees(j1.lower), math.degrees(j1.upper), 1.0, ".0f",
                            label_width="90px"),
     }
     readout = widgets.HTML()
@@ -108,7 +102,9 @@ def base_frames_explorer(q_deg=HOVER_Q_DEG, pick_base=PICK_POS_BASE, camera: Fre
         state["T_world_base"] = xyz_yaw_transform(c["x"], c["y"], 0.0, math.radians(c["yaw"]))
         state["p_pick_world"] = transform_point(state["T_world_base"], p_pick_base)
         base.place(state["T_world_base"])
-        data.qpos[j1.qpos_adr] = math.radians(c["j1"])
+        q = arm.q
+        q[0] = math.radians(c["j1"])
+        arm.update(q)
 
     place_base()
     view = MujocoView(model, data, camera=camera, width=width, height=height, overlays=[fade, frames_overlay])

@@ -12,10 +12,10 @@ import mujoco
 import numpy as np
 from matplotlib.figure import Figure
 
-from armbook.demo import Demo
+from armbook.arm import ArmState
+from armbook.interactive import Demo
 from armbook.ik import IKResult, IKSolver
 from armbook.ik_analytic import AnalyticIK, SphericalWristIK
-from armbook.models import load
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
@@ -23,8 +23,6 @@ from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
 OK_RGBA = (0.1, 0.75, 0.2, 0.55)
 FAIL_RGBA = (0.9, 0.15, 0.15, 0.8)
 
-#: A working pose of arm6 (rad): upper arm leaning forward, forearm a little down, tool pointing down.
-HOME_Q = np.array([0.0, -0.3, -0.2, 0.0, -1.07, 0.0])
 #: A view from the arm's front left, a little above the shoulder, that frames the whole reach.
 CAMERA = FreeCamera(lookat=(-0.2, 0.0, 0.32), distance=1.35, azimuth=65.0, elevation=-24.0)
 
@@ -54,7 +52,7 @@ class ConvergencePlot:
         self.view.refresh()
 
 
-def follow_target(start=(-0.35, 0.15, 0.30), *, lam: float = 0.02, alpha: float = 0.5, tol: float = 1e-4,
+def follow_target(start=(-0.35, 0.15, 0.30), *, keyframe: str = "ik_start", lam: float = 0.02, alpha: float = 0.5, tol: float = 1e-4,
                   camera: str | FreeCamera = CAMERA) -> Demo:
     """arm6 follows a target moved by x, y, z sliders (position-only IK, warm-started).
 
@@ -63,9 +61,9 @@ def follow_target(start=(-0.35, 0.15, 0.30), *, lam: float = 0.02, alpha: float 
     the convergence plot of that solve, and prints iterations, residual and the solver's
     sentence. Nothing is rebuilt per move.
     """
-    model, data = load("arm6")
+    arm = ArmState.load("arm6", keyframe=keyframe)  # the solver warm-starts from this data's q
+    model, data = arm.model, arm.data
     solver = IKSolver(model, "end_effector")
-    data.qpos[solver.qpos_adr] = HOME_Q
     target = np.array(start, dtype=float)
     state = {"success": True}
 
@@ -107,12 +105,12 @@ def solution_browser(T_world_tcp, *, camera: str | FreeCamera = CAMERA) -> Demo:
     arrow marking the target position and tool direction; the readout lists all solutions,
     the shown one in bold, those breaking a limit in red.
     """
-    model, data = load("arm6")
+    arm = ArmState.load("arm6")
+    model, data = arm.model, arm.data
     ik = SphericalWristIK(model, "end_effector")
     result = ik.solve(T_world_tcp)
     if not result.solutions:
         raise ValueError(f"no solution to browse: {result.reason}")
-    adr = np.array([j.qpos_adr for j in ik.chain.joints])
     T = result.target
     tool_dir = T[:3, :3] @ np.array([-1.0, 0.0, 0.0])  # the tool points along -X of the TCP frame in arm6
 
@@ -128,7 +126,7 @@ def solution_browser(T_world_tcp, *, camera: str | FreeCamera = CAMERA) -> Demo:
 
     def show(change=None) -> None:
         k = index.value
-        data.qpos[adr] = result.solutions[k].q
+        arm.update_unchecked(result.solutions[k].q)  # unchecked: a solution that breaks a limit is shown too
         view.update()
         readout.value = solutions_table(result, highlight=k)
 

@@ -24,38 +24,23 @@ import ipywidgets as widgets
 import mujoco
 import numpy as np
 
-from armbook.demo import Demo
-from armbook.jacobian import (
-    MACHINE_EPS,
-    ellipse_outline,
-    manipulability,
-    planar_rows,
-    site_jacobian,
-)
-from armbook.joints import scalar_joints, set_hinges_deg, set_q
-from armbook.models import body_id, load, site_id
+from armbook.arm import ArmState
+from armbook.interactive import Demo
+from armbook.jacobian import ellipse_outline, manipulability, task_rows
+from armbook.models import body_id, site_id
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import JointSliders
+from armbook.studies.ch06_jacobian import MACHINE_EPS
 from armbook.view import MujocoView, add_arrow
 
 #: Column arrows in the colour of the link each joint turns (the materials seg1..seg3 of
 #: planar_3link.xml): j1 orange, j2 blue, j3 green.
 PLANAR_JOINT_RGBA = {"j1": (0.95, 0.55, 0.10, 1.0), "j2": (0.20, 0.45, 0.90, 1.0), "j3": (0.20, 0.75, 0.30, 1.0)}
 
-#: Drawing scale of velocities: metres on screen per (m/s per rad/s). A column of the planar
-#: arm is at most 0.9 m/rad long (the whole arm swinging about j1), so arrows stay under 0.23 m.
+#: Drawing scale of velocities, for both arms: metres on screen per (m/s per rad/s). A column
+#: of the planar arm is at most 0.9 m/rad long (the whole arm swinging about j1), so arrows
+#: stay under 0.36 m.
 VELOCITY_SCALE = 0.4
-
-#: The 6-axis arm's columns are shorter (its reach is about 0.6 m), so it is drawn larger.
-ARM6_VELOCITY_SCALE = 0.4
-
-#: The chapter's configuration of the 3-link arm (rad).
-CHAPTER_Q = (0.4, -0.6, 0.3)
-
-ARM6_JOINTS = ("j1", "j2", "j3", "j4", "j5", "j6")
-
-#: The 6-axis arm's starting pose (degrees): elbow bent, wrist pitched, away from singularities.
-ARM6_HOME_DEG = {"j1": 0.0, "j2": -20.0, "j3": 40.0, "j4": 0.0, "j5": -50.0, "j6": 0.0}
 
 #: Semi-axis arrows of the position ellipsoid, largest σ first: red, green, blue.
 AXIS_RGBA = ((0.90, 0.15, 0.15, 1.0), (0.10, 0.70, 0.20, 1.0), (0.15, 0.35, 0.95, 1.0))
@@ -82,13 +67,22 @@ def add_ellipsoid(scene: mujoco.MjvScene, p_world, semi_axes, R_world_axes, rgba
 
 
 class JacobianDemo(Demo):
-    """A :class:`Demo` that keeps what it drives: model, data, view, sliders, plot, last Jacobian."""
+    """A :class:`Demo` that keeps what it drives: the arm state, view, sliders and plot, and its Jacobian."""
 
-    def __init__(self, widget, images, controls, caption, *, model, data, view, panel, plot=None) -> None:
+    def __init__(self, widget, images, controls, caption, *, arm: ArmState, view, panel, plot=None) -> None:
         super().__init__(widget, images=images, controls=controls, caption=caption)
-        self.model, self.data, self.view, self.panel, self.plot = model, data, view, panel, plot
-        self.J_pos: np.ndarray | None = None
-        self.J_rot: np.ndarray | None = None
+        self.arm, self.view, self.panel, self.plot = arm, view, panel, plot
+        self.model, self.data = arm.model, arm.data
+
+    @property
+    def J_pos(self) -> np.ndarray:
+        """J_pos of the tool at the sliders' configuration (m/rad)."""
+        return self.arm.site_jacobian()[0]
+
+    @property
+    def J_rot(self) -> np.ndarray:
+        """J_rot of the tool at the sliders' configuration (rad/rad)."""
+        return self.arm.site_jacobian()[1]
 
 
 # --- the planar arm ------------------------------------------------------------------------------
@@ -140,7 +134,7 @@ class PlanarEllipsePlot:
 
 def planar_readout_html(q, J_pos: np.ndarray) -> str:
     """Joint angles, the x/z rows of J and their singular values, and the 3x3 ones for contrast."""
-    J_xz = planar_rows(J_pos)
+    J_xz = task_rows(J_pos, "xz")
     m2, m3 = manipulability(J_xz), manipulability(J_pos)
     cols = "".join(f'<span style="color:{_hex(c)}">&#9632; {name}</span> ' for name, c in PLANAR_JOINT_RGBA.items())
     rows = "".join("<tr><td>" + label + "</td>" + "".join(f'<td style="padding:0 6px;text-align:right">{v:+.3f}</td>'
@@ -158,21 +152,22 @@ def planar_readout_html(q, J_pos: np.ndarray) -> str:
     )
 
 
-def planar_jacobian_demo(q=CHAPTER_Q, width: int = 480, height: int = 360) -> JacobianDemo:
-    """The 3-link planar arm with its Jacobian columns drawn at the tip and its velocity ellipse."""
-    model, data = load("planar_3link")
-    joints = scalar_joints(model)
-    set_q(model, data, joints, q)
+def planar_jacobian_demo(q=None, width: int = 480, height: int = 360) -> JacobianDemo:
+    """The 3-link planar arm with its Jacobian columns drawn at the tip and its velocity ellipse.
+
+    ``q`` (rad): the start, default the model's "bent" keyframe.
+    """
+    arm = ArmState.load("planar_3link", "tip", keyframe="bent")
+    if q is not None:
+        arm.update(q)
+    model, data = arm.model, arm.data
     tip = site_id(model, "tip")
     bodies = [body_id(model, b) for b in ("base", "link1", "link2")]
     plot = PlanarEllipsePlot()
     readout = widgets.HTML()
-    demo: JacobianDemo | None = None
-    latest: dict[str, np.ndarray] = {}
 
     def columns_overlay(scene: mujoco.MjvScene) -> None:
-        J_pos, J_rot = site_jacobian(model, data, "tip", joints)
-        latest["J_pos"], latest["J_rot"] = J_pos, J_rot
+        J_pos = arm.site_jacobian()[0]
         for k, rgba in enumerate(PLANAR_JOINT_RGBA.values()):
             # Nearly parallel columns would hide each other: each later arrow is thinner and a
             # little nearer the camera (-y), so all three stay visible.
@@ -182,17 +177,15 @@ def planar_jacobian_demo(q=CHAPTER_Q, width: int = 480, height: int = 360) -> Ja
     view = MujocoView(model, data, camera="side", width=width, height=height, overlays=[columns_overlay])
 
     def refresh(q_now) -> None:
-        J_pos = latest["J_pos"]
+        J_pos = arm.site_jacobian()[0]
         points = np.vstack([data.xpos[bodies], data.site_xpos[tip]])[:, [0, 2]]
-        plot.draw(points, planar_rows(J_pos))
+        plot.draw(points, task_rows(J_pos, "xz"))
         readout.value = planar_readout_html(q_now, J_pos)
-        if demo is not None:
-            demo.J_pos, demo.J_rot = J_pos, latest["J_rot"]
 
     panel = JointSliders(model, data, view=view, on_change=[refresh])
     box = widgets.HBox([widgets.VBox([widgets.HBox([view.image, plot.view.image]), panel.widget]), readout])
     demo = JacobianDemo(box, images=[view.image, plot.view.image], controls=panel.sliders, caption=readout,
-                        model=model, data=data, view=view, panel=panel, plot=plot)
+                        arm=arm, view=view, panel=panel, plot=plot)
     panel.set(panel.q)  # first frame, plot and readout
     return demo
 
@@ -216,7 +209,7 @@ def arm6_readout_html(q, J_pos: np.ndarray, J_rot: np.ndarray) -> str:
     return (
         '<div style="font-family:monospace;font-size:90%;line-height:1.4">'
         f"<div>q = ({', '.join(f'{math.degrees(v):.1f}' for v in q)})&deg;</div>"
-        f"<div>TCP arrows (x{ARM6_VELOCITY_SCALE:g}): {axes}</div>"
+        f"<div>TCP arrows (x{VELOCITY_SCALE:g}): {axes}</div>"
         f"<div>J_pos (3x6): &sigma; = ({', '.join(f'{s:.4f}' for s in mp.sigma)}) m/rad, "
         f"w = {mp.w:.5f}</div>"
         f"<div>[J_pos; J_rot] (6x6): &sigma; = ({', '.join(f'{s:.3f}' for s in m6.sigma)})</div>"
@@ -227,37 +220,33 @@ def arm6_readout_html(q, J_pos: np.ndarray, J_rot: np.ndarray) -> str:
     )
 
 
-def arm6_jacobian_demo(home_deg: Mapping[str, float] | None = None, width: int = 480,
-                       height: int = 360) -> JacobianDemo:
-    """The 6-axis arm with the position ellipsoid of J_pos and its semi-axes σ_i u_i at the TCP."""
-    model, data = load("arm6")
-    arm = scalar_joints(model, list(ARM6_JOINTS))
-    set_hinges_deg(model, data, arm, dict(ARM6_HOME_DEG if home_deg is None else home_deg))
+def arm6_jacobian_demo(keyframe: str = "ready", width: int = 480, height: int = 360) -> JacobianDemo:
+    """The 6-axis arm with the position ellipsoid of J_pos and its semi-axes σ_i u_i at the TCP.
+
+    It starts at the model's ``keyframe`` (default "ready": elbow bent, wrist pitched, away
+    from every singularity).
+    """
+    arm = ArmState.load("arm6", keyframe=keyframe)
+    model, data = arm.model, arm.data
     tcp = site_id(model, "end_effector")
     readout = widgets.HTML()
-    demo: JacobianDemo | None = None
-    latest: dict[str, np.ndarray] = {}
 
     def ellipsoid_overlay(scene: mujoco.MjvScene) -> None:
-        J_pos, J_rot = site_jacobian(model, data, "end_effector", arm)
-        latest["J_pos"], latest["J_rot"] = J_pos, J_rot
-        m = manipulability(J_pos)
+        m = manipulability(arm.site_jacobian()[0])
         p = data.site_xpos[tcp]
-        add_ellipsoid(scene, p, ARM6_VELOCITY_SCALE * m.sigma, ellipsoid_frame(m.U))
+        add_ellipsoid(scene, p, VELOCITY_SCALE * m.sigma, ellipsoid_frame(m.U))
         for axis, rgba in zip(m.axes.T, AXIS_RGBA):
-            add_arrow(scene, p, p + ARM6_VELOCITY_SCALE * axis, width=0.01, rgba=rgba)
+            add_arrow(scene, p, p + VELOCITY_SCALE * axis, width=0.01, rgba=rgba)
 
     view = MujocoView(model, data, camera="iso", width=width, height=height, overlays=[ellipsoid_overlay])
 
     def refresh(q_now) -> None:
-        readout.value = arm6_readout_html(q_now, latest["J_pos"], latest["J_rot"])
-        if demo is not None:
-            demo.J_pos, demo.J_rot = latest["J_pos"], latest["J_rot"]
+        readout.value = arm6_readout_html(q_now, *arm.site_jacobian())
 
-    panel = JointSliders(model, data, view=view, joint_names=list(ARM6_JOINTS), on_change=[refresh])
+    panel = JointSliders(model, data, view=view, joint_names=list(arm.names), on_change=[refresh])
     box = widgets.HBox([view.image, widgets.VBox([panel.widget, readout])])
     demo = JacobianDemo(box, images=[view.image], controls=panel.sliders, caption=readout,
-                        model=model, data=data, view=view, panel=panel)
+                        arm=arm, view=view, panel=panel)
     panel.set(panel.q)
     return demo
 

@@ -2,7 +2,7 @@
 
 :func:`self_motion_explorer` moves the planar 3-link arm through its one-dimensional null
 space with the tip held still. The path is integrated once, when the demo is built (with
-and without the drift correction, :meth:`armbook.redundancy.PositionTask.path`), so a slider
+and without the drift correction, :meth:`armbook.redundancy.SelfMotion.path`), so a slider
 move only looks up a stored configuration: cheap, and the same configuration every time
 the slider comes back to the same value. The MuJoCo view, the drawing of the arm in the XZ
 plane and the drift plot are updated in place.
@@ -20,11 +20,13 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
 
-from armbook.demo import Demo
+from armbook.arm import ArmState
+from armbook.interactive import Demo
 from armbook.ik import IKResult
-from armbook.models import load
 from armbook.plots import DPI, FigureView, StaticFigure
-from armbook.redundancy import PositionTask, SelfMotionPath, limit_margins
+from armbook.redundancy import limit_margins
+from armbook.self_motion import SelfMotion, SelfMotionPath
+from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
 from armbook.sliders import value_slider
 from armbook.view import MujocoView, add_sphere
 
@@ -32,10 +34,6 @@ from armbook.view import MujocoView, add_sphere
 COLOURS = {"no bias": "0.45", "naive": "tab:red", "projected": "tab:blue", "projected, then settled": "tab:green"}
 STYLES = {"no bias": ":", "naive": "--", "projected": "-", "projected, then settled": "-."}
 
-#: The demo's start: the planar 3-link arm with its tip at about (-0.03, 0.63) m.
-SELF_MOTION_START = np.array([0.2, -1.4, 1.9])
-#: The first null-space direction (joint space, rad) the demo's path follows from the start.
-SELF_MOTION_DIRECTION = np.array([1.0, 0.0, 0.0])
 
 HOLD_RGBA = (0.95, 0.6, 0.05, 0.9)
 
@@ -127,7 +125,7 @@ def margin_figure(margins: Mapping[str, Sequence[float]]) -> StaticFigure:
     return StaticFigure(fig, "limit margins of the answers", colors=128)
 
 
-def planar_configurations_figure(motion: PositionTask, targets: Sequence, answers: Sequence[Mapping[str, np.ndarray]],
+def planar_configurations_figure(motion: SelfMotion, targets: Sequence, answers: Sequence[Mapping[str, np.ndarray]],
                                  q0=None) -> StaticFigure:
     """One panel per target: the planar arm in each variant's answer (XZ plane), the target as a star.
 
@@ -174,7 +172,7 @@ class SelfMotionPlot:
     """Left: the arm in the XZ plane, the held tip, and the joint traces along the path.
     Right: the tip's drift against s, with and without the correction (log scale)."""
 
-    def __init__(self, motion: PositionTask, corrected: SelfMotionPath, pure: SelfMotionPath) -> None:
+    def __init__(self, motion: SelfMotion, corrected: SelfMotionPath, pure: SelfMotionPath) -> None:
         self.motion = motion
         self.view = FigureView(figsize=(7.0, 3.3))
         fig = self.view.figure
@@ -229,18 +227,20 @@ class SelfMotionPlot:
         self.view.refresh()
 
 
-def self_motion_explorer(q_start=SELF_MOTION_START, direction=SELF_MOTION_DIRECTION, *, h: float = 0.02,
+def self_motion_explorer(keyframe: str = "folded", direction=SELF_MOTION_DIRECTION, *, h: float = 0.02,
                          s_max: float = 2 * math.pi) -> Demo:
     """The planar 3-link arm moved through its null space by an ``s`` slider, its tip held still.
 
-    Two paths are integrated once, from ``q_start`` both ways until a joint limit: with a
+    Two paths are integrated once, from the model's ``keyframe`` both ways until a joint limit: with a
     position-IK correction after every null-space step, and without (pure q ← q + h N z).
     The slider picks the stored configuration nearest to s on the corrected path; the red
     cross in the drawing is where the uncorrected path has carried the tip by then. The
     readout prints both drifts.
     """
-    model, data = load("planar_3link")
-    motion = PositionTask(model, "tip", plane="xz")
+    arm = ArmState.load("planar_3link", "tip", keyframe=keyframe)
+    model, data = arm.model, arm.data
+    q_start = arm.q
+    motion = SelfMotion(model, "tip", plane="xz")
     corrected = motion.path(q_start, direction, h=h, s_max=s_max, correct=True)
     pure = motion.path(q_start, direction, h=h, s_max=s_max, correct=False)
     p_hold_world = np.array([corrected.p_hold[0], 0.0, corrected.p_hold[1]])
@@ -255,7 +255,7 @@ def self_motion_explorer(q_start=SELF_MOTION_START, direction=SELF_MOTION_DIRECT
         s = float(slider.value)
         i = corrected.index(s)
         q = corrected.Q[i]
-        data.qpos[motion.adr] = q
+        arm.update(q)
         view.update()
         inside = pure.s[0] - 1e-9 <= s <= pure.s[-1] + 1e-9
         j = pure.index(s)

@@ -18,44 +18,27 @@ import mujoco
 import numpy as np
 from matplotlib.ticker import NullLocator
 
-from armbook.demo import Demo
-from armbook.fk import planar_chain_points
-from armbook.joints import scalar_joints, set_q
+from armbook.interactive import Demo
+from armbook.arm import ArmState
+from armbook.joints import scalar_joints
 from armbook.models import body_id, joint_id, load, site_id
+from armbook.planar import planar_chain_points
 from armbook.plots import FigureView
 from armbook.singularity import (
-    ARM6_JOINTS,
-    SWEEP_DX,
-    SWEEP_LAMBDA,
-    arm6_singular_poses,
     dls_gain,
     dls_gain_max,
     dls_step,
     lost_direction,
-    near_straight_q,
     pinv_gain,
     pinv_step,
-    planar_jacobian,
     singular_values,
-    twist_jacobian,
 )
 from armbook.sliders import value_slider
-from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
+from armbook.studies.ch07_singularities import SWEEP_DX, SWEEP_LAMBDA, arm6_singular_poses, near_straight_q, planar_jacobian
+from armbook.view import FreeCamera, MujocoView, add_arrow, add_line, add_sphere
 
 PINV_COLOUR, DLS_COLOUR = "#d62728", "#1f77b4"  # matplotlib's tab:red and tab:blue, also valid CSS
 PINV_RGBA, DLS_RGBA = (0.9, 0.15, 0.1, 0.55), (0.1, 0.35, 0.95, 0.75)
-
-
-def _line(scene: mujoco.MjvScene, p_from, p_to, radius: float, rgba) -> None:
-    """A capsule from p_from to p_to (world, m) added to a filled scene."""
-    p_from, p_to = np.asarray(p_from, float), np.asarray(p_to, float)
-    if scene.ngeom >= scene.maxgeom or np.linalg.norm(p_to - p_from) < 1e-9:
-        return
-    geom = scene.geoms[scene.ngeom]
-    scene.ngeom += 1
-    mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
-                        np.asarray(rgba, np.float32))
-    mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, radius, p_from, p_to)
 
 
 # --- the planar sweep -----------------------------------------------------------------------------
@@ -149,7 +132,7 @@ def sweep_explorer(eps: float = 0.01, lam: float = SWEEP_LAMBDA, n_grid: int = 2
         for name, rgba in (("pinv", PINV_RGBA), ("dls", DLS_RGBA)):
             pts = planar_chain_points(ghosts[name], lengths) if name in ghosts else np.empty((0, 2))
             for a, b in zip(pts[:-1], pts[1:]):
-                _line(scene, (a[0], -0.08, a[1]), (b[0], -0.08, b[1]), 0.012, rgba)
+                add_line(scene, (a[0], -0.08, a[1]), (b[0], -0.08, b[1]), 0.012, rgba)
 
     view = MujocoView(model, data, camera="side", overlays=[overlay])
     eps_slider = value_slider("ε [rad]", eps, 1e-4, 1.0, 0.02, ".3g", log=True)
@@ -257,8 +240,8 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
     if kind not in poses:
         raise ValueError(f"kind must be one of {', '.join(poses)}, got {kind!r}")
     pose = poses[kind]
-    joints = scalar_joints(model, list(ARM6_JOINTS))
-    name = ARM6_JOINTS[pose.joint]
+    arm = ArmState(model, data=data)
+    name = arm.names[pose.joint]
     offsets = np.linspace(-ARM6_SLIDER_RANGE_DEG, ARM6_SLIDER_RANGE_DEG, n_curve)
 
     def q_at(offset_deg: float) -> np.ndarray:
@@ -268,8 +251,8 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
 
     sigma_curve = []
     for off in offsets:
-        set_q(model, data, joints, q_at(off))
-        sigma_curve.append(singular_values(twist_jacobian(model, data)))
+        arm.update(q_at(off))
+        sigma_curve.append(singular_values(np.vstack(arm.site_jacobian())))
     label = f"{name.upper()} offset from the singular pose [deg]"
     plot = SigmaPlot(offsets, np.array(sigma_curve), label)
     tcp = site_id(model, "end_effector")
@@ -284,15 +267,15 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
             add_arrow(scene, p, p + ARROW_SCALE * u[:3], width=0.012, rgba=(0.9, 0.1, 0.1, 1))
             add_arrow(scene, p, p + ARROW_SCALE * u[3:], width=0.008, rgba=(0.1, 0.3, 0.95, 1))
         if kind == "boundary":
-            _line(scene, data.xpos[shoulder], data.xpos[elbow], 0.006, (1, 0.85, 0.1, 1))
-            _line(scene, data.xpos[elbow], data.xpos[wrist], 0.006, (1, 0.85, 0.1, 1))
+            add_line(scene, data.xpos[shoulder], data.xpos[elbow], 0.006, (1, 0.85, 0.1, 1))
+            add_line(scene, data.xpos[elbow], data.xpos[wrist], 0.006, (1, 0.85, 0.1, 1))
         elif kind == "wrist":
             for j, half, r in ((j4, 0.2, 0.007), (j6, 0.3, 0.004)):
                 a, ax = data.xanchor[j], data.xaxis[j]
-                _line(scene, a - half * ax, a + half * ax, r, (1, 0.85, 0.1, 1) if j == j4 else (0.1, 0.8, 0.2, 1))
+                add_line(scene, a - half * ax, a + half * ax, r, (1, 0.85, 0.1, 1) if j == j4 else (0.1, 0.8, 0.2, 1))
         else:
             a, ax = data.xanchor[j1], data.xaxis[j1]
-            _line(scene, a - 0.1 * ax, a + 0.9 * ax, 0.005, (1, 0.85, 0.1, 1))
+            add_line(scene, a - 0.1 * ax, a + 0.9 * ax, 0.005, (1, 0.85, 0.1, 1))
             add_sphere(scene, data.xpos[wrist], 0.02, (1, 0.85, 0.1, 1))
 
     view = MujocoView(model, data, camera=camera, overlays=[overlay])
@@ -302,8 +285,8 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
     readout = widgets.HTML()
 
     def update(change=None) -> None:
-        set_q(model, data, joints, q_at(slider.value))
-        J = twist_jacobian(model, data)
+        arm.update(q_at(slider.value))
+        J = np.vstack(arm.site_jacobian())
         sigma = singular_values(J)
         s_min, u, v = lost_direction(J)
         if u[:3] @ (data.site_xpos[tcp] - data.xpos[shoulder]) < -1e-9:  # show the linear part pointing outwards
@@ -311,7 +294,7 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
         state["u"] = u
         view.update()
         plot.mark(slider.value, sigma, f"{kind} singularity: {_sigma_text('σ_min', s_min, '.2g')}")
-        joints_text = ", ".join(f"{n} {_signed(x)}" for n, x in zip(ARM6_JOINTS, v))
+        joints_text = ", ".join(f"{n} {_signed(x)}" for n, x in zip(arm.names, v))
         readout.value = (
             f"{pose.why}.<br>{_sigma_text('σ_min', s_min, '.3g')}, {_sigma_text('σ_min/σ_max', s_min / sigma[0], '.2g')}"
             f"{' (singular)' if s_min < SIGMA_NOISE else ''}; "

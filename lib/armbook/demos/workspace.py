@@ -5,14 +5,11 @@ from __future__ import annotations
 import math
 
 import ipywidgets as widgets
-import mujoco
 import numpy as np
 from matplotlib.patches import Circle
 
-from armbook.demo import Demo
-from armbook.fk import planar_chain_points
-from armbook.ik import ik_2link
-from armbook.joints import set_q
+from armbook.interactive import Demo
+from armbook.planar import ik_2link, planar_chain_points
 from armbook.models import load, site_id
 from armbook.plots import FigureView, xz_plane_axes
 from armbook.sliders import JointSliders, value_slider
@@ -136,7 +133,7 @@ def mujoco_tip_trace(model_name: str = "planar_2link", n_explore: int = 400) -> 
                          f"tip (x, z) = ({p_world[0]:.3f}, {p_world[2]:.3f}) m, r = {math.hypot(p_world[0], p_world[2]):.3f} m")
 
     panel = JointSliders(model, data, view=view, on_change=[record])
-    path = raster_2link(n_explore, [j.lower for j in panel.joints], [j.upper for j in panel.joints])
+    path = raster_2link(n_explore, panel.arm.lower, panel.arm.upper)
     explore = widgets.IntSlider(value=0, min=0, max=n_explore - 1, description="explore step",
                                 continuous_update=True, layout=widgets.Layout(width="420px"),
                                 style={"description_width": "110px"})
@@ -146,9 +143,9 @@ def mujoco_tip_trace(model_name: str = "planar_2link", n_explore: int = 400) -> 
         old, new = change["old"], change["new"]
         step = 1 if new >= old else -1
         for k in range(old + step, new, step):
-            set_q(model, data, panel.joints, path[k])
-            mujoco.mj_kinematics(model, data)
-            trace.add((data.site_xpos[tip][0], data.site_xpos[tip][2]), refresh=False)
+            panel.arm.update(path[k])
+            p_world = panel.arm.site_position("tip")
+            trace.add((p_world[0], p_world[2]), refresh=False)
         panel.set(path[new])
 
     explore.observe(walk, names="value")

@@ -19,12 +19,13 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Patch
 from PIL import Image as PILImage
 
-from armbook.demo import Demo
-from armbook.models import load
+from armbook.arm import ArmState
+from armbook.interactive import Demo
 from armbook.plots import FigureView, StaticFigure
 from armbook.sliders import value_slider
 from armbook.view import MujocoView, add_sphere
-from armbook.workspace6 import DensityGrid, DirectionReach, density_grid
+from armbook.studies.ch05_workspace_6axis import DirectionReach
+from armbook.workspace6 import LOST, DensityGrid, compare_map, density_grid, probability_density, slab_grid
 
 #: Plot windows (m) for the two slice planes: 2 cm cells over the whole reach of arm6.
 WINDOWS = {
@@ -35,39 +36,10 @@ BINS = 72
 #: Colour scale of the density maps: probability density of the tool position in 1/m³.
 DENSITY_NORM = dict(vmin=0.02, vmax=50.0)
 
-#: Categories of a compare map, their colours and legend labels.
-NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED = range(5)
+#: Colours and legend labels of the compare map's categories (NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED).
 COMPARE_COLOURS = ["white", "0.80", "tab:red", "#f6c89f", "tab:blue"]
 COMPARE_LABELS = ["reached by neither", "reached with and without limits", "only without limits (lost to the limits)",
                   "only without limits, too few samples to tell", "only with limits (sampling noise)"]
-
-
-def slab_grid(p_world: np.ndarray, plane: tuple[str, str], value: float, half_width: float) -> DensityGrid:
-    """Histogram of the points in the slab |p[normal] - value| < half_width, on the plot window of ``plane``."""
-    normal = ({"x", "y", "z"} - set(plane)).pop()
-    coordinate = p_world[:, "xyz".index(normal)]
-    inside = np.abs(coordinate - value) < half_width
-    return density_grid(p_world[inside], plane, BINS, WINDOWS[tuple(plane)])
-
-
-def density_of(grid: DensityGrid, n_total: int, half_width: float) -> np.ndarray:
-    """counts / (n_total · cell area · slab thickness): the tool position's probability density in 1/m³."""
-    return grid.counts / (n_total * grid.cell_area * 2 * half_width)
-
-
-def compare_map(limited: DensityGrid, unlimited: DensityGrid, min_count: int) -> np.ndarray:
-    """Per cell one of NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED (see :data:`COMPARE_LABELS`).
-
-    LOST: at least ``min_count`` samples without limits and none with; UNSURE: some samples
-    without limits, fewer than ``min_count``, and none with.
-    """
-    a, b = limited.counts > 0, unlimited.counts > 0
-    out = np.full(limited.counts.shape, NEITHER)
-    out[a & b] = BOTH
-    out[~a & b] = UNSURE
-    out[~a & (unlimited.counts >= min_count)] = LOST
-    out[a & ~b] = ONLY_LIMITED
-    return out
 
 
 def _frame_axes(ax, plane, centre, radius, normal_value) -> None:
@@ -109,8 +81,8 @@ def slice_pair_figure(p_limited: np.ndarray, p_unlimited: np.ndarray, plane, val
     norm = LogNorm(**DENSITY_NORM)
     clouds = [("with joint limits", p_limited), ("without joint limits", p_unlimited)]
     for ax, (label, p) in zip(axes, clouds):
-        grid = slab_grid(p, plane, value, half_width)
-        rho = np.ma.masked_equal(density_of(grid, len(p), half_width), 0.0)
+        grid = slab_grid(p, plane, value, half_width, BINS, WINDOWS[tuple(plane)])
+        rho = np.ma.masked_equal(probability_density(grid, len(p), half_width), 0.0)
         image = ax.imshow(rho.T, origin="lower", extent=grid.extent, norm=norm, cmap="viridis", interpolation="nearest")
         _frame_axes(ax, plane, centre, radius, value)
         ax.set_title(f"{label}: {_slice_title(plane, value, half_width)}", fontsize=9)
@@ -128,8 +100,8 @@ def difference_figure(p_limited: np.ndarray, p_unlimited: np.ndarray, slices, ha
     norm = BoundaryNorm(np.arange(-0.5, 5.5), cmap.N)
     for ax, (plane, value) in zip(axes, slices):
         plane = tuple(plane)
-        lim = slab_grid(p_limited, plane, value, half_width)
-        free = slab_grid(p_unlimited, plane, value, half_width)
+        lim = slab_grid(p_limited, plane, value, half_width, BINS, WINDOWS[tuple(plane)])
+        free = slab_grid(p_unlimited, plane, value, half_width, BINS, WINDOWS[tuple(plane)])
         ax.imshow(compare_map(lim, free, min_count).T, origin="lower", extent=lim.extent, cmap=cmap, norm=norm,
                   interpolation="nearest")
         _frame_axes(ax, plane, centre, radius, value)
@@ -165,8 +137,8 @@ def wrist_figure(p_wrist_limited: np.ndarray, p_wrist_unlimited: np.ndarray, hal
     plane = ("x", "z")
     for ax, (label, p) in zip(axes, [("wrist centre, with limits", p_wrist_limited),
                                      ("wrist centre, without limits", p_wrist_unlimited)]):
-        grid = slab_grid(p, plane, 0.0, half_width)
-        rho = np.ma.masked_equal(density_of(grid, len(p), half_width), 0.0)
+        grid = slab_grid(p, plane, 0.0, half_width, BINS, WINDOWS[tuple(plane)])
+        rho = np.ma.masked_equal(probability_density(grid, len(p), half_width), 0.0)
         image = ax.imshow(rho.T, origin="lower", extent=grid.extent, norm=norm, cmap="viridis", interpolation="nearest")
         _frame_axes(ax, plane, centre, max(radii.values()), 0.0)
         for r in radii.values():
@@ -285,7 +257,7 @@ class SliceExplorer:
         """The slab's histogram, and the indices and positions of the points in the slab."""
         normal = "xyz".index(({"x", "y", "z"} - set(plane)).pop())
         index, points = self.slabs[name, normal].slab(value, self.half_width)
-        grid = density_grid(points, plane, BINS, WINDOWS[plane]) if len(points) else _empty_grid(plane)
+        grid = density_grid(points, plane, BINS, WINDOWS[plane])
         return grid, index, points
 
     def _refresh(self, plane) -> None:
@@ -327,7 +299,7 @@ class SliceExplorer:
         else:
             grid = lim if mode == "with limits" else self._grid("no limits", plane, value)[0]
             n_total = self.n_points[mode]
-            self.image.set_data(np.ma.masked_equal(density_of(grid, n_total, self.half_width), 0.0).T)
+            self.image.set_data(np.ma.masked_equal(probability_density(grid, n_total, self.half_width), 0.0).T)
             self.image.set_cmap("viridis")
             self.image.set_norm(self.density_norm)
             summary = f"{int(grid.counts.sum()):,} of {n_total:,} samples {mode} lie in this slice"
@@ -363,12 +335,6 @@ class SliceExplorer:
         return summary + reach
 
 
-def _empty_grid(plane) -> DensityGrid:
-    (a_lo, a_hi), (b_lo, b_hi) = WINDOWS[plane]
-    return DensityGrid(np.zeros((BINS, BINS), dtype=np.int64), np.linspace(a_lo, a_hi, BINS + 1),
-                       np.linspace(b_lo, b_hi, BINS + 1), plane)
-
-
 def slice_explorer(p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np.ndarray, centre, radius: float,
                    half_width: float = 0.02, min_count: int = 5, mode: str = "compare") -> Demo:
     """Slide a slab through the sampled workspace; toggle limits; see the arm reach the slice.
@@ -381,8 +347,8 @@ def slice_explorer(p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np
     from the stored clouds, histogrammed, and drawn into the same figure and the same render.
     """
     explorer = SliceExplorer(p_limited, q_limited, p_unlimited, centre, radius, half_width, min_count)
-    model, data = load("arm6")
-    adr = np.array([model.jnt_qposadr[model.joint(f"j{i}").id] for i in range(1, 7)])
+    arm = ArmState.load("arm6")
+    model, data = arm.model, arm.data
     cameras = {("x", "z"): model.camera("side").id, ("x", "y"): model.camera("iso").id}
     view = MujocoView(model, data, camera="side", overlays=[_slab_overlay(explorer.state)])
 
@@ -400,7 +366,7 @@ def slice_explorer(p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np
         readout.value = explorer.draw(plane, float(controls["slice"].value), controls["arm"].value)
         view.camera.fixedcamid = cameras[plane]
         if explorer.pose is not None:
-            data.qpos[adr] = explorer.pose
+            arm.update(explorer.pose)
         view.update()
 
     for c in controls.values():

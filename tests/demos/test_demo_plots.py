@@ -1,4 +1,4 @@
-"""Figures: text a reader can read at the size the figure is shown."""
+"""Figures, static and live: text a reader can read at the size the figure is shown."""
 
 from armbook.plots import MIN_TEXT_PX
 from matplotlib.text import Text

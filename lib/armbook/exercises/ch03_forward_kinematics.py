@@ -1,6 +1,6 @@
-"""Self-check for the forward-kinematics chapter (exercise 2): the 2-link tip by hand.
+"""Exercise 1 (chapter 3, forward kinematics): the 2-link tip by hand.
 
-The checker recomputes the answer with :func:`armbook.fk.fk_2link`, shows the two link
+The checker recomputes the answer with :func:`armbook.planar.fk_2link`, shows the two link
 contributions, and, for a wrong answer, tries the usual slips one by one (and in pairs) to
 say which one the answer matches.
 """
@@ -14,10 +14,10 @@ import numpy as np
 
 from armbook._checks import finite_vector, positive_length
 from armbook.exercises import Feedback
-from armbook.fk import fk_2link
+from armbook.planar import fk_2link
 
-#: Exercise 2: a planar 2-link arm, L1 = L2 = 0.3 m, at q = (45°, -30°); where is the tip (x, z)?
-EXERCISE_2 = {"L1": 0.3, "L2": 0.3, "q_deg": (45.0, -30.0)}
+#: Exercise 1: a planar 2-link arm, L1 = L2 = 0.3 m, at q = (45°, -30°); where is the tip (x, z)?
+EXERCISE_1 = {"L1": 0.3, "L2": 0.3, "q_deg": (45.0, -30.0)}
 
 # Each slip changes one step of the calculation; the checker tries them alone and in pairs.
 SLIPS = {
@@ -35,7 +35,7 @@ ONE_LINK = {
 }
 
 
-def link_contributions(q_deg=EXERCISE_2["q_deg"], L1: float = EXERCISE_2["L1"], L2: float = EXERCISE_2["L2"]):
+def link_contributions(q_deg=EXERCISE_1["q_deg"], L1: float = EXERCISE_1["L1"], L2: float = EXERCISE_1["L2"]):
     """(link 1, link 2) contributions to the tip, each (x, z) in m: L1 (sin q1, cos q1) and
     L2 (sin(q1 + q2), cos(q1 + q2)); angles given in degrees."""
     q1, q2 = np.radians(finite_vector("q_deg", q_deg, 2))
@@ -51,15 +51,15 @@ def _with_slips(slips: tuple[str, ...], q_deg, L1: float, L2: float) -> np.ndarr
     return np.array([L1 * fx(q1) + L2 * fx(theta2), L1 * fz(q1) + L2 * fz(theta2)])
 
 
-def check_exercise_2(answer, tol: float = 5e-4) -> Feedback:
-    """Check a hand-computed tip position ``answer`` = (x, z) in metres for :data:`EXERCISE_2`.
+def check_exercise_1(answer, tol: float = 5e-4) -> Feedback:
+    """Check a hand-computed tip position ``answer`` = (x, z) in metres for :data:`EXERCISE_1`.
 
     Right when within ``tol`` m of the true tip in each coordinate (the default accepts answers
     rounded to 3 or 4 decimals). A wrong answer is compared with what the common slips give.
     """
     given = finite_vector("answer", answer, 2)
     tol = positive_length("tol", tol)
-    L1, L2, q_deg = EXERCISE_2["L1"], EXERCISE_2["L2"], np.array(EXERCISE_2["q_deg"])
+    L1, L2, q_deg = EXERCISE_1["L1"], EXERCISE_1["L2"], np.array(EXERCISE_1["q_deg"])
     truth = fk_2link(np.radians(q_deg), L1, L2)
     link1, link2 = link_contributions(q_deg, L1, L2)
     q1, q2 = q_deg

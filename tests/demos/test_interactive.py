@@ -6,7 +6,7 @@ import re
 import ipywidgets as widgets
 import numpy as np
 import pytest
-from armbook.demo import Demo
+from armbook.interactive import Demo
 from armbook.demos.workspace import annulus_explorer, mujoco_tip_trace
 
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"

@@ -53,6 +53,10 @@ def whole_number(name: str, value, minimum: int = 1) -> int:
 
 def float_array(name: str, value, shape: tuple[int, ...] | None = None) -> np.ndarray:
     """``value`` as a float array (of ``shape`` if given); NaN is allowed here, complex and text are not."""
+    if type(value) is np.ndarray and value.dtype == np.float64:  # the common case, checked in one step
+        if shape is not None and value.shape != shape:
+            raise ValueError(f"{name} must have shape {shape}, got {value.shape}")
+        return value
     if isinstance(value, (str, bytes)) or value is None:
         raise TypeError(f"{name} must be an array of numbers, got {value!r}")
     arr = np.asarray(value)

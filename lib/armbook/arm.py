@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from armbook.frames import Pose, make_transform
-from armbook.jacobian import site_jacobian
+from armbook.jacobian import jac_site_columns
 from armbook.joints import Joint, check_q, joint_limits, path_joints, scalar_joints
 from armbook.models import check_data, check_model, load_model, name_to_id, site_id
 
@@ -139,8 +139,7 @@ class ArmState:
 
     def site_jacobian(self, site: str | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(J_pos, J_rot) of ``site``, (3, n) each, one column per joint of the chain (m/rad, rad/rad)."""
-        name = self.model.site(self._site(site)).name
-        return site_jacobian(self.model, self.data, name, self.joints, recompute=False)
+        return jac_site_columns(self.model, self.data, self._site(site), self.dof_adr)
 
     def joint_anchors(self) -> np.ndarray:
         """World positions (n, 3) of the points the chain's joint axes pass through (m)."""

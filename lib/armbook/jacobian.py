@@ -62,11 +62,20 @@ def site_jacobian(
     if recompute:
         mujoco.mj_kinematics(model, data)
         mujoco.mj_comPos(model, data)
+    return jac_site_columns(model, data, sid, [j.dof_adr for j in joints])
+
+
+def jac_site_columns(model: mujoco.MjModel, data: mujoco.MjData, sid: int, dof_adr) -> tuple[np.ndarray, np.ndarray]:
+    """``mj_jacSite`` for site id ``sid``, keeping the columns of the dofs ``dof_adr``: (J_pos, J_rot).
+
+    Nothing is checked or recomputed: this is the step inside :func:`site_jacobian`, for a caller
+    (:class:`armbook.arm.ArmState`) that has validated its site and dofs once and keeps the
+    kinematics current itself.
+    """
     J_pos_all = np.zeros((3, model.nv))
     J_rot_all = np.zeros((3, model.nv))
     mujoco.mj_jacSite(model, data, J_pos_all, J_rot_all, sid)
-    cols = [j.dof_adr for j in joints]
-    return J_pos_all[:, cols], J_rot_all[:, cols]
+    return J_pos_all[:, dof_adr], J_rot_all[:, dof_adr]
 
 
 # --- which rows: planar arms ----------------------------------------------------------------

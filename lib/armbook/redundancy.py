@@ -39,7 +39,7 @@ import numpy as np
 
 from armbook._checks import finite_matrix, finite_vector, positive_number
 from armbook.ik import Step
-from armbook.singularity import check_rcond, dls_step
+from armbook.singularity import check_rcond, dls_step, dls_step_unchecked
 
 #: The chapter's IK_CENTER_BIAS: the gain k of the centring bias b = k (q_c - q).
 CENTRE_GAIN = 0.05
@@ -89,8 +89,11 @@ def nullspace_projector(J, rcond: float = RANK_RCOND) -> np.ndarray:
     n - rank J. A row of J that is zero by construction (the y-row of a planar arm) changes
     nothing: J⁺J only sees J's row space.
     """
-    J = finite_matrix("J", J)
-    rcond = check_rcond(rcond)
+    return _projector(finite_matrix("J", J), check_rcond(rcond))
+
+
+def _projector(J: np.ndarray, rcond: float) -> np.ndarray:
+    """N = I - J⁺ J for an already checked J and rcond (the hooks' inner loop)."""
     N = np.eye(J.shape[1]) - np.linalg.pinv(J, rcond=rcond) @ J
     return 0.5 * (N + N.T)  # exactly symmetric (the product is only up to round-off)
 
@@ -139,7 +142,12 @@ def joint_centring_bias(q, lower, upper, gain: float = CENTRE_GAIN, *, normalise
     """
     lower, upper = _limits(lower, upper)
     q = finite_vector("q", q, lower.size, f"the {lower.size} joint limits")
-    b = _gain(gain) * (0.5 * (lower + upper) - q)
+    return _centring_bias(q, lower, upper, _gain(gain), normalise)
+
+
+def _centring_bias(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, gain: float, normalise: bool) -> np.ndarray:
+    """b = k (q_c - q) (or / h) for already checked arrays and gain (the hooks' inner loop)."""
+    b = gain * (0.5 * (lower + upper) - q)
     return b / (0.5 * (upper - lower)) if normalise else b
 
 
@@ -202,12 +210,11 @@ def naive_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPI
     as to solve_ik: the hook replaces the solver's own DLS step.
     """
     lower, upper = _limits(lower, upper)
-    _gain(gain)
+    gain, lam = _gain(gain), positive_number("lam", lam)
     scale = 1.0 if alpha is None else 1.0 / positive_number("alpha", alpha)
 
-    def step(J, e, q):
-        J, e, q, _, _ = _step_inputs(J, e, q, lower, upper)
-        return dls_step(J, e, lam) + scale * joint_centring_bias(q, lower, upper, gain, normalise=normalise)
+    def step(J, e, q):  # called by the solver with its own valid arrays: checked once above, not per call
+        return dls_step_unchecked(J, e, lam) + scale * _centring_bias(q, lower, upper, gain, normalise)
 
     step.__name__ = "naive_bias"
     return step
@@ -222,10 +229,11 @@ def projected_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_D
     motion, and solve_ik removes its share afterwards.
     """
     lower, upper = _limits(lower, upper)
-    _gain(gain), check_rcond(rcond)
+    gain, lam, rcond = _gain(gain), positive_number("lam", lam), check_rcond(rcond)
 
-    def step(J, e, q):
-        return projected_bias_step(J, e, q, lower, upper, gain=gain, lam=lam, rcond=rcond, normalise=normalise)
+    def step(J, e, q):  # called by the solver with its own valid arrays: checked once above, not per call
+        b = _centring_bias(q, lower, upper, gain, normalise)
+        return dls_step_unchecked(J, e, lam) + _projector(J, rcond) @ b
 
     step.__name__ = "projected_bias"
     return step

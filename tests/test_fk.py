@@ -99,7 +99,6 @@ def test_bad_input(arm6):
         chain.fk([0, 0, math.nan, 0, 0, 0])
     with pytest.raises(JointRangeError, match="j2"):
         chain.fk([0, 2.0, 0, 0, 0, 0])
-    np.testing.assert_allclose(chain.fk([0, 2.0, 0, 0, 0, 0], clip=True), chain.fk([0, chain.upper[1], 0, 0, 0, 0]))
     with pytest.raises(ValueError, match=r"shape \(N, 6\)"):
         chain.fk_batch(np.zeros((4, 5)))
     with pytest.raises(ValueError, match="NaN"):

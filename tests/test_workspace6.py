@@ -332,7 +332,7 @@ def test_sampling_a_chain_with_a_slide_is_refused():
 
 
 def test_compare_map_categories():
-    from armbook.workspace6 import BOTH, LOST, NEITHER, ONLY_LIMITED, UNSURE, compare_map
+    from armbook.studies.ch05_workspace_6axis import BOTH, LOST, NEITHER, ONLY_LIMITED, UNSURE, compare_map
     from armbook.workspace6 import DensityGrid
 
     edges = np.linspace(0, 1, 3)

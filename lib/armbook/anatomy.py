@@ -19,9 +19,11 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from armbook._checks import finite_vector, float_array, positive_number
+from armbook.errors import InputTypeError, InputValueError
 from armbook.jacobian import site_jacobian
-from armbook.joints import scalar_joints
-from armbook.models import check_data, joint_id, names
+from armbook.joints import names_list as _names, scalar_joints
+from armbook.models import check_data, check_id, joint_id, names
 
 #: qpos and qvel entries of each joint type: (name, qpos width, qvel width).
 _JOINT_KINDS = {
@@ -41,11 +43,13 @@ PARALLEL_TOL = 1e-10
 
 def joint_kind(model: mujoco.MjModel, j: int) -> str:
     """Type of joint ``j`` as a word: "hinge", "slide", "ball" or "free"."""
+    j = check_id(model, "joint", j)
     return _JOINT_KINDS[int(model.jnt_type[j])][0]
 
 
 def geom_kind(model: mujoco.MjModel, g: int) -> str:
     """Type of geom ``g`` as a word: "sphere", "capsule", "cylinder", "box", "plane", ..."""
+    g = check_id(model, "geom", g)
     return mujoco.mjtGeom(int(model.geom_type[g])).name.removeprefix("mjGEOM_").lower()
 
 
@@ -67,9 +71,9 @@ def geom_size_text(kind: str, size: Sequence[float]) -> str:
     radius at each end); cylinder: radius and half-height; box: half-sizes along x, y, z;
     ellipsoid: semi-axes; plane: half-sizes in x and y and the grid spacing.
     """
-    s = [float(v) for v in size]
-    if len(s) != 3:
-        raise ValueError(f"a geom size has 3 numbers, got {len(s)}")
+    if not isinstance(kind, str):
+        raise InputTypeError(f"kind must be a geom type name such as 'box', got {kind!r}")
+    s = [float(v) for v in finite_vector("size", size, 3, "a geom size's 3 numbers")]
     if kind not in _SIZE_TEXT:
         return "size " + " ".join(f"{v:.3f}" for v in s)
     return _SIZE_TEXT[kind].format(*s)
@@ -129,6 +133,7 @@ def _axis(v) -> str:
 
 def format_body_tree(model: mujoco.MjModel, details: bool = True) -> str:
     """The body tree as indented text; with ``details`` each body's joints, geoms and sites too."""
+    joint_names, geom_names, site_names = names(model, "joint"), names(model, "geom"), names(model, "site")
     lines = []
     for row in body_tree(model):
         pad = "    " * row.depth
@@ -138,16 +143,15 @@ def format_body_tree(model: mujoco.MjModel, details: bool = True) -> str:
             lines.append(f"{pad}body {row.name}  pos {_vec(row.pos)} in {row.parent}")
         if not details:
             continue
-        for name in row.joints:
-            lines.append(f"{pad}  | joint {name}: {joint_text(model, joint_id(model, name))}")
-        for name in row.geoms:
-            g = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
-            kind = geom_kind(model, g)
-            lines.append(f"{pad}  | geom  {name}: {kind}, {geom_size_text(kind, model.geom_size[g])}, "
+        # by id, not by name: an unnamed geom's "<unnamed geom 0>" is no name mj_name2id knows
+        for j in np.flatnonzero(model.jnt_bodyid == row.id):
+            lines.append(f"{pad}  | joint {joint_names[j]}: {joint_text(model, int(j))}")
+        for g in np.flatnonzero(model.geom_bodyid == row.id):
+            kind = geom_kind(model, int(g))
+            lines.append(f"{pad}  | geom  {geom_names[g]}: {kind}, {geom_size_text(kind, model.geom_size[g])}, "
                          f"centre {_vec(model.geom_pos[g])}")
-        for name in row.sites:
-            s = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, name)
-            lines.append(f"{pad}  | site  {name}: at {_vec(model.site_pos[s])} (no mass, no collision)")
+        for k in np.flatnonzero(model.site_bodyid == row.id):
+            lines.append(f"{pad}  | site  {site_names[k]}: at {_vec(model.site_pos[k])} (no mass, no collision)")
     return "\n".join(lines)
 
 
@@ -199,7 +203,7 @@ def joint_table(model: mujoco.MjModel) -> list[JointRow]:
 
 def joint_text(model: mujoco.MjModel, j: int) -> str:
     """One-line description of joint ``j``: type, axis (body frame) and range."""
-    row = joint_table(model)[j]
+    row = joint_table(model)[check_id(model, "joint", j)]
     if row.axis is None:
         return f"{row.kind} (3 translations + 3 rotations)"
     return f"{row.kind}, axis {_axis(row.axis)}, range {row.range_text}"
@@ -285,16 +289,14 @@ def joint_axes_world(model: mujoco.MjModel, data: mujoco.MjData, joint_names: Se
     Read from ``data.xanchor`` and ``data.xaxis``, so call ``mujoco.mj_kinematics`` (or
     ``mj_forward``) after changing ``data.qpos``. Each axis is the line ``anchor + t * axis``.
     """
-    if isinstance(joint_names, str):
-        raise TypeError("joint_names must be a list of names, not a single string")
     check_data(model, data)
-    ids = [joint_id(model, n) for n in joint_names]
+    ids = [joint_id(model, n) for n in _names("joint_names", joint_names)]
     if not ids:
-        raise ValueError("joint_names is empty")
+        raise InputValueError("joint_names is empty")
     for name, j in zip(joint_names, ids):
         kind = joint_kind(model, j)
         if kind not in ("hinge", "slide"):
-            raise ValueError(f"joint {name!r} is a {kind} joint, which has no single axis")
+            raise InputValueError(f"joint {name!r} is a {kind} joint, which has no single axis")
     return data.xanchor[ids].copy(), data.xaxis[ids].copy()
 
 
@@ -308,26 +310,26 @@ def closest_point_to_lines(points, directions) -> tuple[np.ndarray, np.ndarray]:
     Raises ValueError for fewer than two lines, shapes other than (n, 3), NaN or inf,
     a zero direction, or lines that are all parallel (then no single closest point exists).
     """
-    P = np.asarray(points, dtype=float)
-    D = np.asarray(directions, dtype=float)
+    P = float_array("points", points)
+    D = float_array("directions", directions)
     if P.ndim != 2 or P.shape[1] != 3:
-        raise ValueError(f"points must have shape (n, 3), got {P.shape}")
+        raise InputValueError(f"points must have shape (n, 3), got {P.shape}")
     if D.shape != P.shape:
-        raise ValueError(f"directions must have the same shape as points {P.shape}, got {D.shape}")
+        raise InputValueError(f"directions must have the same shape as points {P.shape}, got {D.shape}")
     if P.shape[0] < 2:
-        raise ValueError(f"need at least 2 lines to find a closest point, got {P.shape[0]}")
+        raise InputValueError(f"need at least 2 lines to find a closest point, got {P.shape[0]}")
     if not (np.all(np.isfinite(P)) and np.all(np.isfinite(D))):
-        raise ValueError("points and directions must be finite (no NaN or inf)")
+        raise InputValueError("points and directions must be finite (no NaN or inf)")
     norms = np.linalg.norm(D, axis=1)
     zero = np.flatnonzero(norms < 1e-12)
     if zero.size:
-        raise ValueError(f"direction {int(zero[0])} is the zero vector; a line needs a non-zero direction")
+        raise InputValueError(f"direction {int(zero[0])} is the zero vector; a line needs a non-zero direction")
     D = D / norms[:, None]
     projectors = np.eye(3)[None, :, :] - D[:, :, None] * D[:, None, :]
     A = projectors.sum(axis=0)
     b = np.einsum("nij,nj->i", projectors, P)
     if np.linalg.eigvalsh(A)[0] < PARALLEL_TOL * P.shape[0]:
-        raise ValueError("the lines are (nearly) parallel, so there is no single closest point")
+        raise InputValueError("the lines are (nearly) parallel, so there is no single closest point")
     x = np.linalg.solve(A, b)
     distances = np.linalg.norm(np.einsum("nij,nj->ni", projectors, x[None, :] - P), axis=1)
     return x, distances
@@ -342,13 +344,13 @@ def wrist_axes_centre(model: mujoco.MjModel, data: mujoco.MjData,
 
 def axis_angle_deg(u, v) -> float:
     """Angle between two direction vectors in degrees, atan2(|u x v|, u . v) (accurate near 0 and 180)."""
-    a, b = np.asarray(u, dtype=float), np.asarray(v, dtype=float)
+    a, b = float_array("u", u), float_array("v", v)
     if a.shape != (3,) or b.shape != (3,):
-        raise ValueError(f"u and v must be 3-vectors, got shapes {a.shape} and {b.shape}")
+        raise InputValueError(f"u and v must be 3-vectors, got shapes {a.shape} and {b.shape}")
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
-        raise ValueError("u and v must be finite")
+        raise InputValueError("u and v must be finite")
     if np.linalg.norm(a) < 1e-12 or np.linalg.norm(b) < 1e-12:
-        raise ValueError("u and v must be non-zero vectors")
+        raise InputValueError("u and v must be non-zero vectors")
     return math.degrees(math.atan2(np.linalg.norm(np.cross(a, b)), float(a @ b)))
 
 
@@ -361,6 +363,7 @@ def end_effector_dof(model: mujoco.MjModel, data: mujoco.MjData, site_name: str,
     the largest count as zero. The kinematics are recomputed from ``data.qpos`` first
     (``mj_kinematics`` and ``mj_comPos``, which the Jacobian needs).
     """
+    tol = positive_number("tol", tol)
     joints = scalar_joints(model, None if joint_names is None else list(joint_names))
     J = np.vstack(site_jacobian(model, data, site_name, joints))  # recomputes the kinematics first
     sv = np.linalg.svd(J, compute_uv=False)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from armbook.errors import InputValueError
 from armbook.frames import Pose, make_transform
 from armbook.jacobian import jac_site_columns
 from armbook.joints import Joint, check_q, joint_limits, path_joints, scalar_joints
@@ -49,7 +50,7 @@ class ArmState:
         else:
             self.joints = scalar_joints(model) if site is None else path_joints(model, site)
         if not self.joints:
-            raise ValueError(f"no joint moves site {site!r}: it has no hinge or slide on its path from the world")
+            raise InputValueError(f"no joint moves site {site!r}: it has no hinge or slide on its path from the world")
         self.data = mujoco.MjData(model) if data is None else check_data(model, data)
         self.names = tuple(j.name for j in self.joints)
         self.lower, self.upper = joint_limits(self.joints)
@@ -118,7 +119,7 @@ class ArmState:
 
     def _site(self, site: str | None) -> int:
         if site is None and self.site_id is None:
-            raise ValueError("this ArmState has no tool site: name the site")
+            raise InputValueError("this ArmState has no tool site: name the site")
         return self.site_id if site is None else site_id(self.model, site)
 
     def site_position(self, site: str | None = None) -> np.ndarray:

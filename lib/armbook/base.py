@@ -14,16 +14,18 @@ import mujoco
 import numpy as np
 
 from armbook._checks import finite_vector
+from armbook.errors import InputValueError, UnknownNameError
 from armbook.frames import check_transform, make_transform
-from armbook.models import UnknownNameError, check_data, check_model, model_path, names, site_id
+from armbook.models import check_data, check_model, model_path, names, site_id
 from armbook.so3 import mat_to_quat, normalize_quat, quat_to_mat
+
 
 def root_body(model: mujoco.MjModel, site: str = "end_effector") -> int:
     """Id of the arm's root body: on the path from the world to ``site``, the body whose parent is the world."""
     check_model(model)
     b = int(model.site_bodyid[site_id(model, site)])
     if b == 0:
-        raise ValueError(f"site {site!r} is fixed to the world itself; it belongs to no arm")
+        raise InputValueError(f"site {site!r} is fixed to the world itself; it belongs to no arm")
     while int(model.body_parentid[b]) != 0:
         b = int(model.body_parentid[b])
     return b
@@ -53,7 +55,7 @@ class MovableBase:
         self.name = names(model, "body")[self.body]
         first, count = int(model.body_jntadr[self.body]), int(model.body_jntnum[self.body])
         if any(int(model.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_FREE) for j in range(first, first + count)):
-            raise ValueError(f"the root body {self.name!r} has a free joint: its pose is in qpos, "
+            raise InputValueError(f"the root body {self.name!r} has a free joint: its pose is in qpos, "
                              "so move it there instead of through body_pos/body_quat")
         self.T_home = self.T_world_base
 
@@ -92,7 +94,7 @@ def load_with_sites(name: str, sites: Mapping[str, tuple[str, object]]) -> tuple
             raise UnknownNameError(f"the model has no body named {body_name!r}; its bodies are: "
                                    f"{', '.join(b.name for b in spec.bodies if b.name)}")
         if not isinstance(site_name, str) or not site_name or spec.site(site_name) is not None:
-            raise ValueError(f"site name {site_name!r} must be a new, non-empty name")
+            raise InputValueError(f"site name {site_name!r} must be a new, non-empty name")
         body.add_site(name=site_name, pos=finite_vector(f"position of site {site_name!r}", pos, 3), group=5)
     model = spec.compile()
     data = mujoco.MjData(model)

@@ -26,11 +26,12 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from armbook._checks import finite_number, float_array, instance
+from armbook.errors import InputValueError
 from armbook.fk import KinematicChain
-from armbook._checks import finite_number
 from armbook.frames import invert_transform, make_transform
-from armbook.so3 import rot_axis
 from armbook.joints import Joint, check_q
+from armbook.so3 import rot_axis
 
 #: Lines closer than this (m), or axes more parallel than this (|sin| of their angle), count as
 #: intersecting / parallel when the DH frames are placed.
@@ -102,14 +103,15 @@ class DHTable:
 
 
 def _check_table_q(table: DHTable, q) -> np.ndarray:
+    instance("table", table, DHTable, " (from dh_table_from_model)")
     if table.joints:
         q, _ = check_q(list(table.joints), q)
         return q
-    q = np.asarray(q, dtype=float)
+    q = float_array("q", q)
     if q.ndim != 1 or q.shape[0] != table.n:
-        raise ValueError(f"expected {table.n} joint values, one per DH row, got shape {q.shape}")
+        raise InputValueError(f"expected {table.n} joint values, one per DH row, got shape {q.shape}")
     if not np.all(np.isfinite(q)):
-        raise ValueError(f"joint values must be finite numbers, got {q}")
+        raise InputValueError(f"joint values must be finite numbers, got {q}")
     return q
 
 
@@ -126,7 +128,8 @@ def fk_dh(table: DHTable, q) -> np.ndarray:
 
 def fk_dh_world(table: DHTable, q) -> np.ndarray:
     """T_world_site(q) = T_world_dh0 · fk_dh(table, q) · T_dhn_site (4x4, m)."""
-    return table.T_world_dh0 @ fk_dh(table, q) @ table.T_dhn_site
+    T_table_q = fk_dh(table, q)  # checks table and q
+    return table.T_world_dh0 @ T_table_q @ table.T_dhn_site
 
 
 def dh_frames_world(table: DHTable, q) -> list[np.ndarray]:
@@ -155,7 +158,7 @@ def joint_axes_at_zero(chain: KinematicChain) -> tuple[list[np.ndarray], list[np
         if link.joint is None:
             continue
         if link.kind != "hinge":
-            raise ValueError(f"joint {link.joint!r} is a {link.kind}; this DH derivation handles hinge joints only")
+            raise InputValueError(f"joint {link.joint!r} is a {link.kind}; this DH derivation handles hinge joints only")
         R = T[:3, :3]
         points.append(R @ link.anchor + T[:3, 3])
         directions.append(R @ link.axis)
@@ -184,7 +187,7 @@ def _common_normal(o_prev: np.ndarray, z_prev: np.ndarray, x_prev: np.ndarray | 
         a = np.linalg.norm(offset)
         if a < GEOMETRY_TOL:
             if x_prev is None:
-                raise ValueError("the first two joint axes are the same line: frame 1 is not defined")
+                raise InputValueError("the first two joint axes are the same line: frame 1 is not defined")
             return o_prev.copy(), x_prev.copy(), o_prev.copy()
         return o_prev + offset, offset / a, o_prev.copy()
     # closest points o_prev + t z_prev and p + u z on the two lines
@@ -220,7 +223,7 @@ def dh_table_from_model(model: mujoco.MjModel, site: str = "end_effector") -> DH
     points, axes, T_world_site0 = joint_axes_at_zero(chain)
     n = len(axes)
     if n < 2:
-        raise ValueError(f"the chain to {site!r} has {n} joint(s); a DH table needs at least two")
+        raise InputValueError(f"the chain to {site!r} has {n} joint(s); a DH table needs at least two")
     # frame 1 first (it fixes x_0), then frames 2..n-1
     origins, xs, feet = [None] * n, [None] * n, [None] * n  # index i holds frame i (0..n-1)
     origins[1], xs[1], feet[1] = _common_normal(points[0], axes[0], None, points[1], axes[1])

@@ -14,10 +14,19 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from armbook._checks import instance
 from armbook.arm import ArmState
+from armbook.errors import InputValueError
 from armbook.frames import make_transform
-from armbook.joints import Joint, check_q, joint_by_id, joint_limits, path_bodies, sample_q
-from armbook.models import check_model, names, site_id
+from armbook.joints import (
+    Joint,
+    check_q,
+    joint_by_id,
+    joint_limits,
+    path_bodies,
+    sample_q,
+)
+from armbook.models import check_data, check_model, names, site_id
 from armbook.so3 import quat_to_mat, rot_axis
 
 
@@ -75,7 +84,7 @@ class KinematicChain:
                 links.append(ChainLink(**common))
                 continue
             if count > 1:
-                raise ValueError(f"body {body_names[b]!r} has {count} joints; a chain allows at most one per body")
+                raise InputValueError(f"body {body_names[b]!r} has {count} joints; a chain allows at most one per body")
             joint = joint_by_id(model, first)  # raises for free and ball joints
             axis = model.jnt_axis[first] / np.linalg.norm(model.jnt_axis[first])
             links.append(ChainLink(**common, joint=joint.name, kind=joint.kind, axis=axis,
@@ -97,9 +106,13 @@ class KinematicChain:
     def upper(self) -> np.ndarray:
         return joint_limits(list(self.joints))[1]
 
-    def fk(self, q, *, clip: bool = False) -> np.ndarray:
-        """T_world_site (4x4, m) for one joint vector q (rad / m), by chained homogeneous transforms."""
-        q, _ = check_q(list(self.joints), q, clip=clip)
+    def fk(self, q) -> np.ndarray:
+        """T_world_site (4x4, m) for one joint vector q (rad / m), by chained homogeneous transforms.
+
+        q must lie inside the joint ranges (JointRangeError otherwise); :meth:`fk_batch` with
+        ``check_limits=False`` computes FK for the arm without limits.
+        """
+        q, _ = check_q(list(self.joints), q)
         T = np.eye(4)
         k = 0
         for link in self.links:
@@ -134,6 +147,8 @@ class KinematicChain:
 
 def fk_mujoco(model: mujoco.MjModel, data: mujoco.MjData, chain: KinematicChain, q) -> np.ndarray:
     """T_world_site from MuJoCo itself: q into ``data`` through an :class:`armbook.arm.ArmState`, then read the site."""
+    instance("chain", chain, KinematicChain, " (KinematicChain.from_model)")
+    check_data(model, data)
     arm = ArmState(model, chain.site, [j.name for j in chain.joints], data)
     arm.update(q)
     return arm.site_transform()

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from armbook._checks import float_array
+from armbook.errors import InputValueError
 
 #: Configurations per block: about 3x faster than one block of a million on this machine.
 BATCH_BLOCK = 16384
@@ -29,15 +30,15 @@ def fk_batch(chain, Q, *, check_limits: bool = True, with_rotation: bool = False
     """
     Q = float_array("Q", Q)
     if Q.ndim != 2 or Q.shape[1] != chain.n:
-        raise ValueError(f"Q must have shape (N, {chain.n}) for joints {', '.join(j.name for j in chain.joints)}; got {Q.shape}")
+        raise InputValueError(f"Q must have shape (N, {chain.n}) for joints {', '.join(j.name for j in chain.joints)}; got {Q.shape}")
     if not np.all(np.isfinite(Q)):
-        raise ValueError("Q must be finite; it contains NaN or inf")
+        raise InputValueError("Q must be finite; it contains NaN or inf")
     if check_limits:
         outside = (Q < chain.lower) | (Q > chain.upper)
         limited = np.array([j.limited for j in chain.joints])
         bad = np.flatnonzero((outside & limited).any(axis=0))
         if bad.size:
-            raise ValueError(f"Q has values outside the range of joint(s) {', '.join(chain.joints[i].name for i in bad)} "
+            raise InputValueError(f"Q has values outside the range of joint(s) {', '.join(chain.joints[i].name for i in bad)} "
                              "(pass check_limits=False to allow it)")
     p_world = np.empty((Q.shape[0], 3))
     R_world_site = np.empty((Q.shape[0], 3, 3)) if with_rotation else None

@@ -17,9 +17,17 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector, float_array
+from armbook.joints import names_list
+from armbook._checks import finite_number, finite_vector, float_array
+from armbook.errors import InputValueError
 from armbook.models import body_id, check_data, joint_id, names, site_id
-from armbook.so3 import _rotation_problem, check_rotation, mat_to_quat, quat_to_mat, rot_z
+from armbook.so3 import (
+    _rotation_problem,
+    check_rotation,
+    mat_to_quat,
+    quat_to_mat,
+    rot_z,
+)
 
 
 def check_transform(T, name: str = "T") -> np.ndarray:
@@ -27,13 +35,13 @@ def check_transform(T, name: str = "T") -> np.ndarray:
     T = float_array(name, T, (4, 4))
     rows = T.tolist()
     if not all(math.isfinite(x) for row in rows for x in row):
-        raise ValueError(f"{name} must be finite, got NaN or inf")
+        raise InputValueError(f"{name} must be finite, got NaN or inf")
     w, x, y, z = rows[3]
     if max(abs(w), abs(x), abs(y), abs(z - 1.0)) > 1e-9:
-        raise ValueError(f"{name} must be a homogeneous transform with bottom row [0, 0, 0, 1], got {T[3]}")
+        raise InputValueError(f"{name} must be a homogeneous transform with bottom row [0, 0, 0, 1], got {T[3]}")
     problem = _rotation_problem(rows)
     if problem:
-        raise ValueError(f"{name}[:3, :3] {problem}")
+        raise InputValueError(f"{name}[:3, :3] {problem}")
     return T
 
 
@@ -67,7 +75,8 @@ def transform_point(T, p) -> np.ndarray:
 
 def xyz_yaw_transform(x: float, y: float, z: float = 0.0, yaw: float = 0.0) -> np.ndarray:
     """T = [[Rz(yaw), (x, y, z)], [0, 1]]: a frame moved by (x, y, z) m and turned by ``yaw`` rad about +Z."""
-    x, y, z, yaw = finite_vector("(x, y, z, yaw)", [x, y, z, yaw], 4)
+    x, y, z = (finite_number(n, v, "m") for n, v in (("x", x), ("y", y), ("z", z)))
+    yaw = finite_number("yaw", yaw, "rad")
     return _build(rot_z(yaw), np.array([x, y, z]))
 
 
@@ -77,6 +86,8 @@ def change_frame(p_A, T_world_A, T_world_B) -> np.ndarray:
     Read right to left: A's coordinates become world coordinates (T_world_A), and world
     coordinates become B's (T_world_B⁻¹ = T_B_world).
     """
+    p_A = finite_vector("p_A", p_A, 3)
+    T_world_A, T_world_B = check_transform(T_world_A, "T_world_A"), check_transform(T_world_B, "T_world_B")
     return transform_point(invert_transform(T_world_B), transform_point(T_world_A, p_A))
 
 
@@ -88,9 +99,9 @@ def format_vector(v, digits: int = 3) -> str:
 
 def format_matrix(M, digits: int = 3, indent: str = "") -> str:
     """A matrix as rows of aligned numbers with ``digits`` decimals and no "-0.000"."""
-    M = np.asarray(M, dtype=float)
+    M = float_array("M", M)
     if M.ndim != 2:
-        raise ValueError(f"M must be a 2-D matrix, got shape {M.shape}")
+        raise InputValueError(f"M must be a 2-D matrix, got shape {M.shape}")
     w = digits + 4
     return "\n".join(indent + "[" + " ".join(f"{x + 0.0:{w}.{digits}f}" for x in np.round(row, digits)) + "]" for row in M)
 
@@ -169,8 +180,7 @@ class JointFrame:
 
 def joint_frames(model: mujoco.MjModel, data: mujoco.MjData, joint_names: list[str]) -> list[JointFrame]:
     """The world pose of each named joint's frame, as MuJoCo last computed it."""
-    if isinstance(joint_names, str):
-        raise TypeError("joint_names must be a list of names, not a single string")
+    joint_names = names_list("joint_names", joint_names)
     check_data(model, data)
     body_names = names(model, "body")
     frames = []

@@ -22,6 +22,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from armbook.errors import InputValueError
+
 #: Where the notebooks live (the repository's ``notebooks`` folder).
 NOTEBOOKS_DIR = Path(__file__).resolve().parents[2] / "notebooks"
 
@@ -49,7 +51,7 @@ class Entry:
         """The chapter number: the two digits the notebook's file name starts with."""
         match = _NOTEBOOK_NAME.match(self.notebook)
         if match is None:
-            raise ValueError(f"{self.term!r}: notebook {self.notebook!r} is not of the form NN_name.ipynb")
+            raise InputValueError(f"{self.term!r}: notebook {self.notebook!r} is not of the form NN_name.ipynb")
         return int(match.group(1))
 
     def spellings(self) -> list[str]:
@@ -207,7 +209,7 @@ def markdown_table(entries: Sequence[Entry], *, mujoco_column: bool | None = Non
     """
     entries = list(entries)
     if not entries:
-        raise ValueError("markdown_table needs at least one entry")
+        raise InputValueError("markdown_table needs at least one entry")
     if mujoco_column is None:
         mujoco_column = any(e.in_mujoco for e in entries)
     head = ["Term · 中文", "Meaning"] + (["In MuJoCo"] if mujoco_column else []) + ["Chapter", "In armbook"]
@@ -234,10 +236,10 @@ def resolve(dotted: str):
     message naming the part that is missing; only paths inside ``armbook`` are accepted.
     """
     if not isinstance(dotted, str) or not re.fullmatch(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)*", dotted):
-        raise ValueError(f"not a dotted Python path: {dotted!r}")
+        raise InputValueError(f"not a dotted Python path: {dotted!r}")
     parts = dotted.split(".")
     if parts[0] != "armbook":
-        raise ValueError(f"{dotted!r} is not inside the armbook package")
+        raise InputValueError(f"{dotted!r} is not inside the armbook package")
     module, k = None, len(parts)
     while k > 0:
         try:

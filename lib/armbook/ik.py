@@ -28,6 +28,7 @@ pseudo-inverse's 1/σ, the same far from a singularity (σ ≫ λ) and never mor
 from __future__ import annotations
 
 import math
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -36,9 +37,11 @@ import numpy as np
 
 from armbook._checks import finite_vector, positive_number, whole_number
 from armbook.arm import ArmState
+from armbook.errors import InputTypeError, InputValueError, JointRangeError
 from armbook.frames import check_transform
 from armbook.joints import check_q
-from armbook.singularity import dls_step_unchecked
+from armbook.models import check_model
+from armbook.singularity import _damping, _dls_step
 from armbook.so3 import check_rotation, so3_log
 from armbook.workspace import ReachBound, reach_bound
 
@@ -128,19 +131,19 @@ class IKSolver:
     """
 
     def __init__(self, model: mujoco.MjModel, site: str = "end_effector", joints: list[str] | None = None) -> None:
+        if not isinstance(site, str):
+            raise InputTypeError(f"site must be a site name, got {site!r}")
         self.arm = ArmState(model, site, joints)
         self.model, self.site, self.joints = model, site, self.arm.joints
         self.lower, self.upper, self.limited = self.arm.lower, self.arm.upper, self.arm.limited
         #: Hinges whose range spans at least a full turn: at a limit they wrap by 2π instead of stopping.
         self.wraps = np.array([j.kind == "hinge" and j.limited and j.upper - j.lower >= 2 * math.pi for j in self.joints])
-        self._reach: ReachBound | None = None
 
     @property
     def reach(self) -> ReachBound:
-        """How far the site can be from the shoulder (:func:`armbook.workspace.reach_bound`), for the failure message."""
-        if self._reach is None:
-            self._reach = reach_bound(self.model, self.site)
-        return self._reach
+        """How far the site can be from the shoulder (:func:`armbook.workspace.reach_bound`), for the
+        failure message; read from the model each time, so that a moved base is taken into account."""
+        return reach_bound(self.model, self.site)
 
     # --- the iteration ----------------------------------------------------------------------
 
@@ -150,14 +153,14 @@ class IKSolver:
               step: Step | None = None) -> IKResult:
         """Iterate from ``q0`` towards ``target`` (see :func:`solve_ik` for the arguments)."""
         p_target, R_target = self._target(target, mode)
-        lam, alpha, tol, tol_rot = (positive_number(n, v) for n, v in
-                                    (("lam", lam), ("alpha", alpha), ("tol", tol), ("tol_rot", tol_rot)))
+        alpha, tol, tol_rot = (positive_number(n, v) for n, v in (("alpha", alpha), ("tol", tol), ("tol_rot", tol_rot)))
+        lam = _damping(lam)
         if alpha > 1:
-            raise ValueError(f"alpha must lie in (0, 1] (a fraction of the linearised step), got {alpha}")
+            raise InputValueError(f"alpha must lie in (0, 1] (a fraction of the linearised step), got {alpha}")
         max_iter, stall_iter = whole_number("max_iter", max_iter), whole_number("stall_iter", stall_iter)
         max_step = None if max_step is None else positive_number("max_step", max_step)
         arm = self.arm if data is None else self.arm.with_data(data)
-        q = self._start(q0, arm)
+        q = self._start(q0, arm, warm=data is not None)
         progress = _Progress(stall_iter)
         reason, k = "max_iter", 0
         for k in range(max_iter + 1):
@@ -206,11 +209,11 @@ class IKSolver:
         assumed it moved. So its column of J is zeroed and the step is solved again, which
         hands its share to the joints that can still move ("clamping").
         """
-        solve = (lambda J_: dls_step_unchecked(J_, e, lam)) if step is None else (lambda J_: np.asarray(step(J_, e, q.copy()), dtype=float))
+        solve = (lambda J_: _dls_step(J_, e, lam)) if step is None else (lambda J_: np.asarray(step(J_, e, q.copy()), dtype=float))
         dq = solve(J)
         for _ in range(2):
             if dq.shape != q.shape or not np.all(np.isfinite(dq)):
-                raise ValueError(f"the step must be a finite vector of {q.size} joint changes, got {dq!r}")
+                raise InputValueError(f"the step must be a finite vector of {q.size} joint changes, got {dq!r}")
             held = self.limited & (((q <= self.lower) & (dq < 0)) | ((q >= self.upper) & (dq > 0))) & ~self.wraps
             if not held.any():
                 break
@@ -237,22 +240,26 @@ class IKSolver:
 
     def _target(self, target, mode: str) -> tuple[np.ndarray, np.ndarray | None]:
         if mode not in MODES:
-            raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+            raise InputValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
         if mode == "position":
             arr = np.asarray(target, dtype=object) if not isinstance(target, str) else None
             if arr is not None and arr.shape == (4, 4):
-                raise ValueError("mode='position' needs a target position of shape (3,) in m; "
+                raise InputValueError("mode='position' needs a target position of shape (3,) in m; "
                                  "for a 4x4 pose use mode='pose'")
             return finite_vector("target", target, 3), None
         T = check_transform(target, "target")
         return T[:3, 3].copy(), T[:3, :3].copy()
 
-    def _start(self, q0, arm: ArmState) -> np.ndarray:
-        if q0 is None:  # warm start from the data, clipped into the limits
-            q, _ = check_q(self.joints, arm.q, clip=True)
-            return q
-        q, _ = check_q(self.joints, q0)  # wrong length, NaN or outside a limit: clear errors
-        return q
+    def _start(self, q0, arm: ArmState, warm: bool) -> np.ndarray:
+        """q0 if given; else the caller's data (a warm start) or, without data, the model's qpos0."""
+        if q0 is not None:
+            return check_q(self.joints, q0, name="q0")[0]  # wrong length, NaN or outside a limit: clear errors
+        start, where = (arm.q, "the joint values in data") if warm else (self.model.qpos0[arm.qpos_adr], "the model's qpos0")
+        try:
+            return check_q(self.joints, start)[0]
+        except JointRangeError as err:  # never clipped silently: say where the start came from
+            raise JointRangeError(f"the start q0 is {where}, and it is outside the limits: {err}; "
+                                  "pass q0 explicitly") from None
 
     def _diagnose(self, p_target: np.ndarray, q: np.ndarray) -> str:
         reach = self.reach
@@ -309,8 +316,22 @@ def solve_ik(model: mujoco.MjModel, data: mujoco.MjData | None, target, *, site:
 
     Never raises for an unreachable target: the result says ``success=False`` and why. Raises
     for bad input (NaN or wrongly shaped target, tol <= 0, max_iter <= 0, λ <= 0, α outside
-    (0, 1], unknown site or joint, q0 outside the limits).
+    (0, 1], unknown site or joint, q0 outside the limits, or no q0 and a start from data or qpos0
+    outside the limits: it is never clipped silently).
     """
-    return IKSolver(model, site, joints).solve(target, data, q0=q0, mode=mode, lam=lam, alpha=alpha, tol=tol,
-                                               tol_rot=tol_rot, max_iter=max_iter, stall_iter=stall_iter,
-                                               max_step=max_step, step=step)
+    return _solver(model, site, joints).solve(target, data, q0=q0, mode=mode, lam=lam, alpha=alpha, tol=tol,
+                                              tol_rot=tol_rot, max_iter=max_iter, stall_iter=stall_iter,
+                                              max_step=max_step, step=step)
+
+
+#: solve_ik's solvers, one per (model, site, joints), kept as long as the model lives.
+_SOLVERS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _solver(model: mujoco.MjModel, site: str, joints) -> IKSolver:
+    """The IKSolver for this model, site and joints, made once (a new MjData costs more than a short solve)."""
+    key = (site, None if joints is None else tuple(joints) if not isinstance(joints, str) else joints)
+    per_model = _SOLVERS.setdefault(check_model(model), {})
+    if key not in per_model:
+        per_model[key] = IKSolver(model, site, joints)
+    return per_model[key]

@@ -47,11 +47,13 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector
+from armbook._checks import finite_number, finite_vector
+from armbook.errors import InputValueError
 from armbook.fk import KinematicChain
 from armbook.frames import check_transform, make_transform
-from armbook.so3 import rot_x, rot_y, rot_z, wrap_angle
 from armbook.models import body_id
+from armbook.joint_space import JointSpace
+from armbook.so3 import check_rotation, rot_x, rot_y, rot_z, wrap_angle
 
 #: |sin q5| below this is the wrist singularity (J4 and J6 axes aligned).
 WRIST_SINGULAR = 1e-9
@@ -59,64 +61,9 @@ WRIST_SINGULAR = 1e-9
 SHOULDER_SINGULAR = 1e-9
 #: How far past ±1 the elbow cosine may be (rounding) before the wrist centre counts as out of reach.
 ELBOW_COS_SLACK = 1e-10
-#: A joint value this close outside its range (rad) counts as on the limit (and is clipped onto it).
-LIMIT_SLACK = 1e-12
 
 _EXPECTED_AXES = ("z", "y", "y", "x", "y", "x")
 _UNIT = {"x": np.array([1.0, 0.0, 0.0]), "y": np.array([0.0, 1.0, 0.0]), "z": np.array([0.0, 0.0, 1.0])}
-
-
-@dataclass(frozen=True)
-class JointSpace:
-    """What a solution needs to know about the joints: names, limits (rad) and motion weights.
-
-    ``weights`` say how much moving each joint costs, for the "least_motion" selection; by
-    default the mass (kg) each joint has to swing: the subtree mass of its body, read from the
-    model, so the big base joints weigh more than the wrist.
-    """
-
-    names: tuple[str, ...]
-    lower: np.ndarray
-    upper: np.ndarray
-    weights: np.ndarray
-
-    def within(self, q) -> np.ndarray:
-        """Per joint: is q inside [lower, upper] (with :data:`LIMIT_SLACK`)?"""
-        q = np.asarray(q, float)
-        return (q >= self.lower - LIMIT_SLACK) & (q <= self.upper + LIMIT_SLACK)
-
-    def into_range(self, q) -> np.ndarray:
-        """Each angle moved by a multiple of 2π into its joint's range where possible.
-
-        The value in [-π, π) is kept if it is inside the range; otherwise q ± 2π (and ± 4π) are
-        tried. A joint whose range no alias reaches keeps its [-π, π) value (and breaks the limit).
-        ``q`` may be one vector (n,) or a stack (N, n).
-        """
-        v = wrap_angle(np.asarray(q, float))  # (n,) or (N, n)
-        cands = v[..., None] + 2 * np.pi * np.array([0.0, 1.0, -1.0, 2.0, -2.0])
-        ok = (cands >= self.lower[:, None] - LIMIT_SLACK) & (cands <= self.upper[:, None] + LIMIT_SLACK)
-        chosen = np.take_along_axis(cands, np.argmax(ok, axis=-1)[..., None], axis=-1)[..., 0]
-        return np.where(ok.any(axis=-1), np.clip(chosen, self.lower, self.upper), v)
-
-    def nearest_alias(self, q, q_ref) -> np.ndarray:
-        """The same joint angles, each moved by a multiple of 2π to lie as close as possible to
-        ``q_ref`` while staying inside its range (J6's ±360° holds two copies of every angle).
-
-        A value whose joint range holds no alias is left as it is.
-        """
-        q = np.asarray(q, float)
-        q_ref = np.asarray(q_ref, float)
-        out = q.copy()
-        for k in range(len(q)):
-            best = None
-            for m in range(-3, 4):
-                cand = q[k] + 2 * math.pi * m
-                if self.lower[k] - LIMIT_SLACK <= cand <= self.upper[k] + LIMIT_SLACK:
-                    if best is None or abs(cand - q_ref[k]) < abs(best - q_ref[k]):
-                        best = cand
-            if best is not None:
-                out[k] = min(max(best, self.lower[k]), self.upper[k])
-        return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -220,7 +167,7 @@ class SphericalWristIK:
             if extra:
                 problems.append(f"rigid bodies inside the arm ({', '.join(extra)}) are not supported")
         if problems:
-            raise ValueError(f"{model_name(model)} is not a 6-axis arm with a spherical wrist: " + "; ".join(problems))
+            raise InputValueError(f"{model_name(model)} is not a 6-axis arm with a spherical wrist: " + "; ".join(problems))
 
         # The J1 frame (link1's frame at q1 = 0) in the world: the fixed transforms up to link1.
         T_world_j1 = np.eye(4)
@@ -256,11 +203,14 @@ class SphericalWristIK:
         R_world_flange = T[:3, :3] @ self.R_flange_tcp.T
         return T[:3, 3] - R_world_flange @ self.p_flange_tcp, R_world_flange
 
-    def arm_solutions(self, p_j1_wc: np.ndarray, q1_hint: float = 0.0):
+    def arm_solutions(self, p_j1_wc, q1_hint: float = 0.0):
         """J1, J2, J3 (rad) that put the wrist centre at ``p_j1_wc`` (J1 frame, m).
 
         Returns (list of (q1, q2, q3, shoulder, elbow), notes, reason-if-empty).
         """
+        return self._arm_solutions(finite_vector("p_j1_wc", p_j1_wc, 3), finite_number("q1_hint", q1_hint, "rad"))
+
+    def _arm_solutions(self, p_j1_wc: np.ndarray, q1_hint: float):
         x, y, z = p_j1_wc
         rho = math.hypot(x, y)
         notes = []
@@ -302,7 +252,13 @@ class SphericalWristIK:
         return out, notes, reason
 
     @staticmethod
-    def wrist_solutions(M: np.ndarray, q4_hint: float = 0.0):
+    def wrist_solutions(M, q4_hint: float = 0.0):
+        """(q4, q5, q6) with Rx(q4) Ry(q5) Rx(q6) = M (rad), and whether the wrist is singular
+        (see :meth:`_wrist_solutions`); M must be a rotation matrix."""
+        return SphericalWristIK._wrist_solutions(check_rotation(M, "M"), finite_number("q4_hint", q4_hint, "rad"))
+
+    @staticmethod
+    def _wrist_solutions(M: np.ndarray, q4_hint: float):
         """(q4, q5, q6) with Rx(q4) Ry(q5) Rx(q6) = M (rad), and whether the wrist is singular.
 
         From the product: M[0,0] = cos q5, (M[0,1], M[0,2]) = sin q5 (sin q6, cos q6) and
@@ -337,19 +293,29 @@ class SphericalWristIK:
         p_j1_wc = R_j1_world @ p_world_wc + p_j1_world  # the wrist centre seen from the J1 frame
         R_j1_flange = R_j1_world @ R_world_flange
         hint_rel = hint - self.q_ref
-        arms, notes, reason = self.arm_solutions(p_j1_wc, hint_rel[0])
+        arms, notes, reason = self._arm_solutions(p_j1_wc, float(hint_rel[0]))
         if not arms:
             return AnalyticIK(T, [], reason, p_world_wc, tuple(notes))
+        solutions = self._verified(T, self._candidates(arms, R_j1_flange, hint_rel[3], notes))
+        if "shoulder singularity" in notes and not any(s.within_limits for s in solutions):
+            solutions = self._free_j1(T, arms, R_j1_flange, hint_rel, notes) or solutions
+        return AnalyticIK(T, solutions, _summary(solutions, notes), p_world_wc, tuple(n for n in notes if n in DEGENERACIES))
+
+    def _candidates(self, arms, R_j1_flange: np.ndarray, q4_hint: float, notes: list[str]) -> list:
+        """(q relative to q_ref, shoulder, elbow, wrist) for every arm branch and its wrist solutions, in branch order."""
         candidates = []
         for q1, q2, q3, shoulder, elbow in arms:
             R_j1_link3 = rot_z(q1) @ rot_y(q2 + q3)
-            wrists, singular = self.wrist_solutions(R_j1_link3.T @ R_j1_flange, hint_rel[3])
+            wrists, singular = self._wrist_solutions(R_j1_link3.T @ R_j1_flange, q4_hint)
             if singular and "wrist singularity" not in notes:
                 notes.append("wrist singularity")
             for q4, q5, q6 in wrists:
                 wrist = "J5 = 0" if singular else ("flip" if q5 > 0 else "no flip")
                 candidates.append(([q1, q2, q3, q4, q5, q6], shoulder, elbow, wrist))
-        candidates.sort(key=lambda c: _BRANCH_ORDER[c[1]] + _BRANCH_ORDER[c[2]] + _BRANCH_ORDER[c[3]])
+        return sorted(candidates, key=lambda c: _BRANCH_ORDER[c[1]] + _BRANCH_ORDER[c[2]] + _BRANCH_ORDER[c[3]])
+
+    def _verified(self, T: np.ndarray, candidates: list) -> list[Solution]:
+        """The candidates moved into the joint ranges, checked by FK and against the limits."""
         Q = self.space.into_range(np.array([c[0] for c in candidates]) + self.q_ref)
         p_fk, R_fk = self.chain.fk_batch(Q, check_limits=False, with_rotation=True)
         errors = np.maximum(np.abs(p_fk - T[:3, 3]).max(axis=1), np.abs(R_fk - T[:3, :3]).max(axis=(1, 2)))
@@ -359,8 +325,24 @@ class SphericalWristIK:
             breaks = tuple(n for n, ok in zip(self.space.names, inside[k]) if not ok)
             solutions.append(Solution(Q[k], not breaks, f"{shoulder}, elbow {elbow}, {wrist}", float(errors[k]),
                                       breaks, shoulder, elbow, wrist, self.space))
-        return AnalyticIK(T, solutions, _summary(solutions, notes), p_world_wc, tuple(notes))
+        return solutions
 
+    def _free_j1(self, T, arms, R_j1_flange, hint_rel, notes: list[str]) -> list[Solution]:
+        """At the shoulder singularity J1 is free (J2 and J3 do not depend on it): the J1 nearest
+        the hint, on a 1° grid over J1's range, for which some solution keeps every limit."""
+        lower, upper = self.space.lower[0] - self.q_ref[0], self.space.upper[0] - self.q_ref[0]
+        grid = np.arange(lower, upper + 1e-12, math.radians(1.0))
+        for q1 in grid[np.argsort(np.abs(grid - hint_rel[0]), kind="stable")]:
+            moved = [(float(q1), q2, q3, shoulder, elbow) for _, q2, q3, shoulder, elbow in arms]
+            solutions = self._verified(T, self._candidates(moved, R_j1_flange, hint_rel[3], []))
+            if any(s.within_limits for s in solutions):
+                notes.append(f"J1 = {math.degrees(q1 + self.q_ref[0]):.1f} deg chosen")
+                return solutions
+        return []
+
+
+#: The special cases a solve may meet (:attr:`AnalyticIK.degenerate`).
+DEGENERACIES = ("wrist singularity", "shoulder singularity", "elbow boundary")
 
 _BRANCH_ORDER = {"front": 0, "back": 4, "up": 0, "down": 2, "no flip": 0, "flip": 1, "J5 = 0": 0}
 
@@ -372,12 +354,13 @@ def _summary(solutions: list[Solution], notes: list[str]) -> str:
         "wrist singularity": "J5 = 0 in some arm branch (wrist singularity): there J4 and J6 turn about the same "
                              "axis, so only q4 + q6 is fixed and one representative split is returned instead of "
                              "two wrist solutions (J4 taken from q_hint)",
-        "shoulder singularity": "the wrist centre lies on the J1 axis (shoulder singularity): any J1 works; "
-                                "J1 is taken from q_hint and the back branch is not listed separately",
+        "shoulder singularity": "the wrist centre lies on the J1 axis (shoulder singularity): any J1 works "
+                                "(J1 is free); J1 is taken from q_hint, or, when no solution keeps the limits there, "
+                                "the J1 nearest to it that gives one, and the back branch is not listed separately",
         "elbow boundary": "the arm is fully stretched or folded (elbow boundary): elbow up and down coincide",
     }
     for note in notes:
-        text += "; " + extra[note]
+        text += "; " + extra.get(note, note)
     return text
 
 

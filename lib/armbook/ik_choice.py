@@ -14,6 +14,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from armbook._checks import finite_vector
+from armbook.errors import InputTypeError, InputValueError
 from armbook.ik_analytic import AnalyticIK, Solution
 
 STRATEGIES = ("nearest", "within_limits", "least_motion")
@@ -40,9 +41,11 @@ def select_solution(solutions: AnalyticIK | Sequence[Solution], q_current, strat
     """
     if isinstance(solutions, AnalyticIK):
         solutions = solutions.solutions
+    if not isinstance(solutions, (list, tuple)) or not all(isinstance(s, Solution) for s in solutions):
+        raise InputTypeError(f"solutions must be an AnalyticIK result or a list of its Solutions, got {solutions!r}")
     solutions = list(solutions)
     if strategy not in STRATEGIES:
-        raise ValueError(f"unknown strategy {strategy!r}; use one of {', '.join(STRATEGIES)}")
+        raise InputValueError(f"unknown strategy {strategy!r}; use one of {', '.join(STRATEGIES)}")
     if not solutions:
         return None
     n = len(solutions[0].q)
@@ -58,7 +61,7 @@ def select_solution(solutions: AnalyticIK | Sequence[Solution], q_current, strat
     else:
         w = finite_vector("weights", weights, n)
         if np.any(w < 0):
-            raise ValueError(f"weights must be >= 0, got {w}")
+            raise InputValueError(f"weights must be >= 0, got {w}")
     if strategy == "nearest":
         w = np.ones(n)
     best, best_cost = None, math.inf
@@ -80,6 +83,6 @@ def motion_cost(q_from, q_to, weights=None) -> float:
     """sqrt(Σ w_k (q_to,k - q_from,k)²) in rad (weights default to 1): the cost "least_motion" minimises."""
     q_from, q_to = finite_vector("q_from", q_from), finite_vector("q_to", q_to)
     if q_from.shape != q_to.shape:
-        raise ValueError(f"q_from and q_to differ in length: {q_from.shape} vs {q_to.shape}")
+        raise InputValueError(f"q_from and q_to differ in length: {q_from.shape} vs {q_to.shape}")
     w = np.ones_like(q_from) if weights is None else finite_vector("weights", weights, len(q_from))
     return float(np.sqrt(np.sum(w * (q_to - q_from) ** 2)))

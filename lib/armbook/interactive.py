@@ -27,6 +27,8 @@ from dataclasses import dataclass, field
 import ipywidgets as widgets
 import numpy as np
 
+from armbook.errors import InputValueError
+
 _MIME = {"jpeg": "image/jpeg", "jpg": "image/jpeg", "png": "image/png"}
 
 
@@ -134,14 +136,14 @@ class Demo:
                 raise KeyError(f"this demo has no control {key!r}; its controls are: {', '.join(self.controls)}")
         values = list(np.asarray(values, dtype=float).ravel())
         if not values or not all(np.isfinite(values)):
-            raise ValueError("offline() needs a non-empty list of finite values")
+            raise InputValueError("offline() needs a non-empty list of finite values")
         control = self.controls[name]
         lo, hi = getattr(control, "min", -np.inf), getattr(control, "max", np.inf)
         if isinstance(control, widgets.FloatLogSlider):  # its min and max are exponents of its base
             lo, hi = control.base ** lo, control.base ** hi
         outside = [v for v in values if v < lo or v > hi]
         if outside:
-            raise ValueError(f"values {outside[:3]} lie outside control {name!r}'s range [{lo}, {hi}]")
+            raise InputValueError(f"values {outside[:3]} lie outside control {name!r}'s range [{lo}, {hi}]")
         fmt = getattr(control, "readout_format", ".3g")
         description = control.description or name
         original = control.value

@@ -24,7 +24,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_matrix, finite_vector
+from armbook._checks import callable_, finite_matrix, finite_vector, float_array, one_of, positive_number, whole_number
+from armbook.errors import InputValueError
 from armbook.joints import Joint, path_joints, scalar_joints
 from armbook.models import check_data, joint_id, site_id
 from armbook.so3 import rotation_difference
@@ -90,10 +91,12 @@ def motion_plane(model: mujoco.MjModel, data: mujoco.MjData, joints: Sequence[Jo
     the position Jacobian is zero by construction. Returns None when the arm is not planar
     in that sense (mixed axes, or a slide joint).
     """
+    check_data(model, data)
+    tol = positive_number("tol", tol)
     if joints is None or (joints and isinstance(joints[0], str)):
         joints = scalar_joints(model, joints)
     if not joints:
-        raise ValueError("motion_plane needs at least one joint")
+        raise InputValueError("motion_plane needs at least one joint")
     normal = None
     for j in joints:
         if j.kind != "hinge":
@@ -115,14 +118,14 @@ def task_rows(J_pos, plane: str, tol: float = 1e-9) -> np.ndarray:
     """
     J_pos = finite_matrix("J_pos", J_pos)
     if J_pos.shape[0] != 3:
-        raise ValueError(f"J_pos must have shape (3, n), rows x, y, z; got shape {J_pos.shape}")
-    if plane not in PLANE_ROWS:
-        raise ValueError(f"plane must be one of {', '.join(PLANE_ROWS)}, got {plane!r}")
+        raise InputValueError(f"J_pos must have shape (3, n), rows x, y, z; got shape {J_pos.shape}")
+    one_of("plane", plane, tuple(PLANE_ROWS))
     keep = PLANE_ROWS[plane]
     dropped = ({0, 1, 2} - set(keep)).pop()
+    tol = positive_number("tol", tol)
     scale = max(1.0, float(np.abs(J_pos).max()))
     if np.abs(J_pos[dropped]).max() > tol * scale:
-        raise ValueError(
+        raise InputValueError(
             f"the {'xyz'[dropped]}-row of J_pos is {np.round(J_pos[dropped], 6)}, not zero: this arm does not move "
             f"in the {plane} plane, so that row carries real motion and must not be dropped")
     return J_pos[list(keep)]
@@ -132,15 +135,17 @@ def task_rows(J_pos, plane: str, tol: float = 1e-9) -> np.ndarray:
 
 
 def _check_step(eps: float, method: str) -> float:
-    try:
-        eps = float(eps)
-    except (TypeError, ValueError):
-        raise TypeError(f"eps must be a number (the finite-difference step), got {eps!r}") from None
-    if not (np.isfinite(eps) and eps > 0):
-        raise ValueError(f"eps must be a finite step > 0, got {eps}")
+    eps = positive_number("eps", eps, "the finite-difference step")
     if method not in ("forward", "central"):
-        raise ValueError(f"method must be 'forward' or 'central', got {method!r}")
+        raise InputValueError(f"method must be 'forward' or 'central', got {method!r}")
     return eps
+
+
+def _joint_vector(q) -> np.ndarray:
+    q = finite_vector("q", q)
+    if q.size == 0:
+        raise InputValueError("q must hold at least one joint value")
+    return q
 
 
 def numeric_jacobian(f: Callable[[np.ndarray], np.ndarray], q, eps: float = 1e-6, method: str = "forward") -> np.ndarray:
@@ -151,7 +156,8 @@ def numeric_jacobian(f: Callable[[np.ndarray], np.ndarray], q, eps: float = 1e-6
 
     with u the machine epsilon (relative to |f|). ``q`` must be finite, ``eps`` > 0.
     """
-    q = finite_vector("q", q)
+    callable_("f", f)
+    q = _joint_vector(q)
     eps = _check_step(eps, method)
     f0 = np.asarray(f(q), dtype=float).ravel()
     J = np.empty((f0.size, q.size))
@@ -182,7 +188,8 @@ def numeric_pose_jacobian(fk: Callable[[np.ndarray], np.ndarray], q, eps: float 
     that axis and only round-off remains. Note ``KinematicChain.fk`` rejects q ± ε outside
     the joint ranges.
     """
-    q = finite_vector("q", q)
+    callable_("fk", fk)
+    q = _joint_vector(q)
     eps = _check_step(eps, method)
     T0 = np.asarray(fk(q), float)
     J_pos, J_rot = np.empty((3, q.size)), np.empty((3, q.size))
@@ -243,9 +250,8 @@ def ellipse_outline(J2, n: int = 121) -> np.ndarray:
     """Points (n, 2) on the ellipse {J q̇ : ‖q̇‖ = 1} of a (2, k) Jacobian: U diag(σ) (cos t, sin t)."""
     J2 = finite_matrix("J2", J2)
     if J2.shape[0] != 2:
-        raise ValueError(f"J2 must have shape (2, k); for a planar arm use task_rows(J_pos, plane), got {J2.shape}")
-    if n < 3:
-        raise ValueError(f"n must be at least 3, got {n}")
+        raise InputValueError(f"J2 must have shape (2, k); for a planar arm use task_rows(J_pos, plane), got {J2.shape}")
+    n = whole_number("n", n, 3)
     axes = manipulability(J2).axes
     t = np.linspace(0.0, 2 * np.pi, n)
     return (axes @ np.vstack([np.cos(t), np.sin(t)])).T
@@ -260,15 +266,22 @@ def linearisation_error(fk_p: Callable[[np.ndarray], np.ndarray], J, q, directio
     Δp = p(q + Δq) - p(q) is the true displacement from ``fk_p`` (m), one value per step
     length s in ``norms`` (rad). Second-order terms make it grow about linearly with s.
     """
-    q = finite_vector("q", q)
+    callable_("fk_p", fk_p)
+    q = _joint_vector(q)
     d = finite_vector("direction", direction, q.size)
     if np.linalg.norm(d) == 0:
-        raise ValueError("direction must be non-zero")
+        raise InputValueError("direction must be non-zero")
     d = d / np.linalg.norm(d)
-    J = np.asarray(J, float)
+    J = finite_matrix("J", J)
+    if J.shape[1] != q.size:
+        raise InputValueError(f"J must have {q.size} columns, one per joint of q, got shape {J.shape}")
+    norms = finite_vector("norms", np.atleast_1d(float_array("norms", norms)))
+    if np.any(norms <= 0) or np.any(norms > 2 * math.pi):
+        raise InputValueError(f"norms must be step lengths in (0, 2π] rad (a longer step is a whole turn and more), "
+                              f"got {norms}")
     p0 = np.asarray(fk_p(q), float)
     out = []
-    for s in np.asarray(norms, float):
+    for s in norms:
         dp = np.asarray(fk_p(q + s * d), float) - p0
         out.append(np.linalg.norm(dp - J @ (s * d)) / np.linalg.norm(dp))
     return np.array(out)

@@ -14,8 +14,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook._checks import float_array, whole_number
-from armbook.models import check_data, check_model, joint_id, names, site_id
+from armbook._checks import float_array, instance, whole_number
+from armbook.errors import InputTypeError, InputValueError, JointRangeError
+from armbook.models import check_data, check_id, check_model, joint_id, names, site_id
 
 _TYPE_NAMES = {
     int(mujoco.mjtJoint.mjJNT_HINGE): "hinge",
@@ -47,9 +48,6 @@ class Joint:
         return "rad" if self.kind == "hinge" else "m"
 
 
-class JointRangeError(ValueError):
-    """A joint value outside the joint's range."""
-
 
 def scalar_joints(model: mujoco.MjModel, joint_names: list[str] | None = None) -> list[Joint]:
     """The hinge and slide joints of ``model`` (all of them, or those named, in that order).
@@ -62,12 +60,10 @@ def scalar_joints(model: mujoco.MjModel, joint_names: list[str] | None = None) -
         scalar = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
         ids = [i for i in range(model.njnt) if int(model.jnt_type[i]) in scalar]
     else:
-        if isinstance(joint_names, str):
-            raise TypeError("joint_names must be a list of names, not a single string")
-        joint_names = list(joint_names)
+        joint_names = names_list("joint_names", joint_names)
         repeated = sorted({n for n in joint_names if joint_names.count(n) > 1})
         if repeated:  # two values for one joint: the last would silently win
-            raise ValueError(f"joint_names names {', '.join(map(repr, repeated))} more than once; "
+            raise InputValueError(f"joint_names names {', '.join(map(repr, repeated))} more than once; "
                              "each joint may appear once")
         ids = [joint_id(model, n) for n in joint_names]
     return [joint_by_id(model, i) for i in ids]
@@ -80,7 +76,8 @@ def joint_limits(joints: list[Joint]) -> tuple[np.ndarray, np.ndarray]:
 
 def path_bodies(model: mujoco.MjModel, site: str) -> list[int]:
     """Ids of the bodies on the path from the world to ``site``'s body, base first (the world excluded)."""
-    body = int(model.site_bodyid[site_id(model, site)])
+    sid = site_id(model, site)
+    body = int(model.site_bodyid[sid])
     path = []
     while body != 0:
         path.append(body)
@@ -100,7 +97,9 @@ def sample_q(joints: list[Joint], n: int, rng: np.random.Generator, *, limits: b
 
     With ``limits=False`` every hinge is drawn from [-π, π) instead (the arm without limits).
     """
+    joints = check_joints(joints)
     n = whole_number("n", n)
+    instance("rng", rng, np.random.Generator, " (np.random.default_rng(seed))")
     lower, upper = joint_limits(joints)
     if not limits:
         hinge = np.array([j.kind == "hinge" for j in joints])
@@ -110,12 +109,11 @@ def sample_q(joints: list[Joint], n: int, rng: np.random.Generator, *, limits: b
 
 def joint_by_id(model: mujoco.MjModel, i: int) -> Joint:
     """The :class:`Joint` with id ``i``; ValueError for a free or ball joint (no scalar value)."""
-    if not 0 <= i < model.njnt:
-        raise ValueError(f"joint id {i} out of range: the model has {model.njnt} joints")
+    i = check_id(model, "joint", i)
     kind = _TYPE_NAMES[int(model.jnt_type[i])]
     name = names(model, "joint")[i]
     if kind not in ("hinge", "slide"):
-        raise ValueError(f"joint {name!r} is a {kind} joint; only hinge and slide joints have one scalar value")
+        raise InputValueError(f"joint {name!r} is a {kind} joint; only hinge and slide joints have one scalar value")
     limited = bool(model.jnt_limited[i])
     if limited:
         lower, upper = (float(v) for v in model.jnt_range[i])
@@ -126,19 +124,44 @@ def joint_by_id(model: mujoco.MjModel, i: int) -> Joint:
     return Joint(name, kind, int(model.jnt_qposadr[i]), int(model.jnt_dofadr[i]), lower, upper, limited)
 
 
-def check_q(joints: list[Joint], q: np.ndarray | list[float], *, clip: bool = False) -> tuple[np.ndarray, list[str]]:
+def names_list(name: str, value) -> list[str]:
+    """``value`` as a list of names, or InputTypeError unless it is a list (or tuple) of strings."""
+    if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)) or \
+            not all(isinstance(v, str) for v in value):
+        raise InputTypeError(f"{name} must be a list of names (strings), got {value!r}")
+    return list(value)
+
+
+def check_joints(joints, name: str = "joints") -> list[Joint]:
+    """``joints`` as a list, or InputTypeError unless it is a sequence of :class:`Joint` (from scalar_joints)."""
+    if isinstance(joints, (str, bytes)) or not hasattr(joints, "__iter__"):
+        raise InputTypeError(f"{name} must be a list of Joint (from scalar_joints or path_joints), got {joints!r}")
+    joints = list(joints)
+    if not joints:
+        raise InputValueError(f"{name} must hold at least one Joint, got an empty list")
+    if not all(isinstance(j, Joint) for j in joints):
+        raise InputTypeError(f"{name} must be a list of Joint (from scalar_joints or path_joints), "
+                             f"got {[type(j).__name__ for j in joints][:3]}")
+    return joints
+
+
+def check_q(joints: list[Joint], q: np.ndarray | list[float], *, clip: bool = False,
+            name: str = "q") -> tuple[np.ndarray, list[str]]:
     """Validate a joint vector against ``joints``; return (q, names of clipped joints).
 
     Raises ValueError for a wrong length or a non-finite entry, and JointRangeError for a
     value outside a limited joint's range unless ``clip=True``, in which case the value is
     moved to the nearest limit and the joint's name is reported in the returned list.
+    ``name`` is the argument's name in the messages.
     """
-    q = float_array("q", q)
+    joints = check_joints(joints)
+    q = float_array(name, q)
     if q.ndim != 1 or q.shape[0] != len(joints):
-        raise ValueError(f"expected {len(joints)} joint values ({', '.join(j.name for j in joints)}), got shape {q.shape}")
+        raise InputValueError(f"{name}: expected {len(joints)} joint values ({', '.join(j.name for j in joints)}), "
+                              f"got shape {q.shape}")
     bad = [j.name for j, v in zip(joints, q) if not np.isfinite(v)]
     if bad:
-        raise ValueError(f"joint values must be finite numbers; got NaN or inf for {', '.join(bad)}")
+        raise InputValueError(f"{name}: joint values must be finite numbers; got NaN or inf for {', '.join(bad)}")
     lower, upper = joint_limits(joints)
     limited = np.array([j.limited for j in joints])
     outside = limited & ((q < lower) | (q > upper))
@@ -149,7 +172,7 @@ def check_q(joints: list[Joint], q: np.ndarray | list[float], *, clip: bool = Fa
             f"{j.name} = {_fmt(j, v)} outside [{_fmt(j, j.lower)}, {_fmt(j, j.upper)}]"
             for j, v, o in zip(joints, q, outside) if o
         )
-        raise JointRangeError(f"joint value out of range: {details} (pass clip=True to clip to the limits)")
+        raise JointRangeError(f"{name}: joint value out of range: {details} (pass clip=True to clip to the limits)")
     clipped = [j.name for j, o in zip(joints, outside) if o]
     return np.where(outside, np.clip(q, lower, upper), q), clipped
 
@@ -171,19 +194,23 @@ def set_hinges_deg(model: mujoco.MjModel, data: mujoco.MjData, joints: list[Join
 
     A name that is not one of ``joints`` is an error, so a typo cannot silently leave a joint at 0.
     """
+    joints = check_joints(joints)
+    if not isinstance(q_deg, dict) or not all(isinstance(k, str) for k in q_deg):
+        raise InputTypeError(f"q_deg must be a dict {{joint name: angle in degrees}}, got {q_deg!r}")
     known = [j.name for j in joints]
     unknown = sorted(set(q_deg) - set(known))
     if unknown:
-        raise ValueError(f"unknown joint name(s) {unknown}; the joints are {', '.join(known)}")
+        raise InputValueError(f"unknown joint name(s) {unknown}; the joints are {', '.join(known)}")
     set_q(model, data, joints, [math.radians(q_deg.get(j.name, 0.0)) for j in joints])
 
 
 def get_q(data: mujoco.MjData, joints: list[Joint]) -> np.ndarray:
     """The current values of ``joints`` read from ``data.qpos``."""
     if not isinstance(data, mujoco.MjData):
-        raise TypeError(f"data must be a mujoco.MjData, got {type(data).__name__}")
+        raise InputTypeError(f"data must be a mujoco.MjData, got {type(data).__name__}")
+    joints = check_joints(joints)
     if any(j.qpos_adr >= data.qpos.shape[0] for j in joints):
-        raise ValueError(f"data has {data.qpos.shape[0]} qpos entries, too few for these joints: it belongs to another model")
+        raise InputValueError(f"data has {data.qpos.shape[0]} qpos entries, too few for these joints: it belongs to another model")
     return np.array([data.qpos[j.qpos_adr] for j in joints])
 
 

@@ -12,16 +12,23 @@ import os
 from pathlib import Path
 
 import mujoco
+import numpy as np
 
-#: Where the MJCF files live: ``$ARMBOOK_MODELS`` if set, else ``<repo>/models``.
-MODELS_DIR = Path(os.environ.get("ARMBOOK_MODELS", Path(__file__).resolve().parents[2] / "models"))
+from armbook.errors import InputTypeError, InputValueError, UnknownNameError
+
+def _models_dir() -> Path:
+    """``$ARMBOOK_MODELS`` if set; else the repository's ``models/`` (a clone, or an editable
+    install); else the copy shipped inside the installed package (``pip install .``)."""
+    if os.environ.get("ARMBOOK_MODELS"):
+        return Path(os.environ["ARMBOOK_MODELS"])
+    here = Path(__file__).resolve().parent
+    repo_models = here.parents[1] / "models"
+    return repo_models if repo_models.is_dir() and (here.parents[1] / "lib").is_dir() else here / "models"
 
 
-class UnknownNameError(KeyError):
-    """A model, body, joint or site name that does not exist. The message lists the options."""
+#: Where the MJCF files live (see :func:`_models_dir`).
+MODELS_DIR = _models_dir()
 
-    def __str__(self) -> str:  # KeyError would print the message with quotes around it
-        return str(self.args[0])
 
 
 def available_models() -> list[str]:
@@ -57,7 +64,7 @@ def check_model(model, name: str = "model") -> mujoco.MjModel:
     """``model`` itself, or TypeError unless it is a compiled ``mujoco.MjModel``."""
     if not isinstance(model, mujoco.MjModel):
         hint = " (load(...) returns (model, data): unpack both)" if isinstance(model, tuple) else ""
-        raise TypeError(f"{name} must be a mujoco.MjModel, got {type(model).__name__}{hint}")
+        raise InputTypeError(f"{name} must be a mujoco.MjModel, got {type(model).__name__}{hint}")
     return model
 
 
@@ -71,14 +78,14 @@ def check_data(model: mujoco.MjModel, data, name: str = "data") -> mujoco.MjData
     """
     check_model(model)
     if not isinstance(data, mujoco.MjData):
-        raise TypeError(f"{name} must be a mujoco.MjData, got {type(data).__name__}")
+        raise InputTypeError(f"{name} must be a mujoco.MjData, got {type(data).__name__}")
     if data.model is model:
         return data
     sizes = ("nq", "nv", "nu", "nbody", "njnt", "nsite", "ngeom", "nmocap")
     other = data.model
     differ = [f"{k} {getattr(other, k)} vs {getattr(model, k)}" for k in sizes if getattr(other, k) != getattr(model, k)]
     if differ:
-        raise ValueError(f"{name} belongs to another model ({', '.join(differ)}); make it with mujoco.MjData(model)")
+        raise InputValueError(f"{name} belongs to another model ({', '.join(differ)}); make it with mujoco.MjData(model)")
     return data
 
 
@@ -105,12 +112,28 @@ def name_to_id(model: mujoco.MjModel, kind: str, name: str) -> int:
     check_model(model)
     obj, _ = _lookup_kind(kind)
     if not isinstance(name, str):
-        raise TypeError(f"a {kind} name must be a string, got {type(name).__name__} {name!r}")
+        raise InputTypeError(f"a {kind} name must be a string, got {type(name).__name__} {name!r}")
     i = mujoco.mj_name2id(model, obj, name)
     if i < 0:
         known = [n for n in names(model, kind) if not n.startswith("<unnamed")]
         raise UnknownNameError(f"the model has no {kind} named {name!r}; its {kind}s are: {', '.join(known) or '(none)'}")
     return i
+
+
+def check_id(model: mujoco.MjModel, kind: str, i) -> int:
+    """``i`` as an int, or an error unless it is the id of an existing object of ``kind``.
+
+    MuJoCo's arrays take -1 (and any negative number) as "from the end", so an id of -1, the
+    "not found" of ``mj_name2id``, would silently describe the last object.
+    """
+    check_model(model)
+    _, count = _lookup_kind(kind)
+    n = getattr(model, count)
+    if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
+        raise InputTypeError(f"a {kind} id must be a whole number, got {i!r}")
+    if not 0 <= i < n:
+        raise InputValueError(f"{kind} id {i} out of range: the model has {n} {kind}s (ids 0 to {n - 1})")
+    return int(i)
 
 
 def body_id(model: mujoco.MjModel, name: str) -> int:
@@ -129,7 +152,6 @@ def site_id(model: mujoco.MjModel, name: str) -> int:
 
 
 def _lookup_kind(kind: str) -> tuple[mujoco.mjtObj, str]:
-    try:
-        return _KIND_TO_OBJ[kind]
-    except KeyError:
-        raise ValueError(f"unknown object kind {kind!r}; use one of {', '.join(_KIND_TO_OBJ)}") from None
+    if not isinstance(kind, str) or kind not in _KIND_TO_OBJ:
+        raise InputValueError(f"unknown object kind {kind!r}; use one of {', '.join(_KIND_TO_OBJ)}")
+    return _KIND_TO_OBJ[kind]

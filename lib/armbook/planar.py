@@ -21,7 +21,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from armbook._checks import finite_vector, positive_length
+from armbook.errors import InputValueError
+from armbook._checks import finite_vector, float_array, positive_length
 from armbook.so3 import wrap_angle
 from armbook.workspace import reach_report
 
@@ -31,16 +32,18 @@ def planar_chain_points(q, lengths) -> np.ndarray:
 
     Point k+1 = point k + L_k (sin θ_k, cos θ_k), with θ_k = q_1 + ... + q_k (rad, m).
     """
-    lengths = [positive_length(f"L{i + 1}", L) for i, L in enumerate(np.atleast_1d(lengths))]
-    q = finite_vector("q", q, len(lengths))
+    lengths = finite_vector("lengths", np.atleast_1d(float_array("lengths", lengths)))
+    if np.any(lengths <= 0):
+        raise InputValueError(f"lengths must be link lengths > 0 m, got {lengths}")
+    q = finite_vector("q", q, len(lengths), f"the {len(lengths)} link lengths")
     theta = np.cumsum(q)
-    steps = np.array(lengths)[:, None] * np.column_stack([np.sin(theta), np.cos(theta)])
+    steps = lengths[:, None] * np.column_stack([np.sin(theta), np.cos(theta)])
     return np.vstack([np.zeros(2), np.cumsum(steps, axis=0)])
 
 
-def fk_2link(q, L1: float = 0.3, L2: float = 0.3) -> np.ndarray:
+def fk_2link(q, L1: float, L2: float) -> np.ndarray:
     """Tip position (x, z) in m of a planar 2-link arm at joint angles ``q`` = (q1, q2) in rad."""
-    return planar_chain_points(q, [L1, L2])[-1]
+    return planar_chain_points(q, [positive_length("L1", L1), positive_length("L2", L2)])[-1]
 
 
 @dataclass

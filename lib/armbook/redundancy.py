@@ -33,13 +33,13 @@ Units: q in rad (hinges), J in m/rad, e in m, N and the gain k dimensionless.
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
-from armbook._checks import finite_matrix, finite_vector, positive_number
+from armbook._checks import finite_matrix, finite_number, finite_vector, float_array, positive_number
+from armbook.errors import InputTypeError, InputValueError
 from armbook.ik import Step
-from armbook.singularity import check_rcond, dls_step, dls_step_unchecked
+from armbook.singularity import check_rcond, dls_step, _dls_step
 
 #: The chapter's IK_CENTER_BIAS: the gain k of the centring bias b = k (q_c - q).
 CENTRE_GAIN = 0.05
@@ -55,25 +55,23 @@ RANK_RCOND = 1e-10
 
 
 def _limits(lower, upper) -> tuple[np.ndarray, np.ndarray]:
-    lower = np.asarray(lower, dtype=float)
-    upper = np.asarray(upper, dtype=float)
+    lower, upper = float_array("lower", lower), float_array("upper", upper)
     if lower.ndim != 1 or lower.shape != upper.shape or lower.size == 0:
-        raise ValueError(f"lower and upper must be 1-D vectors of the same length, got shapes {lower.shape} and {upper.shape}")
+        raise InputValueError(f"lower and upper must be 1-D vectors of the same length, got shapes {lower.shape} and {upper.shape}")
     if not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper))):
-        raise ValueError("joint limits must be finite (a joint without limits has no centre to pull towards)")
+        raise InputValueError("lower and upper (the joint limits) must be finite: a joint without limits has no centre "
+                              "to pull towards")
     bad = np.flatnonzero(upper <= lower)
     if bad.size:
-        raise ValueError(f"each upper limit must exceed its lower limit; not so for joint index(es) {bad.tolist()}")
+        raise InputValueError(f"each upper limit must exceed its lower limit; not so for joint index(es) {bad.tolist()} "
+                              "of lower and upper")
     return lower, upper
 
 
 def _gain(gain) -> float:
-    try:
-        g = float(gain)
-    except (TypeError, ValueError):
-        raise TypeError(f"gain must be a number, got {gain!r}") from None
-    if not math.isfinite(g) or g < 0:
-        raise ValueError(f"gain must be a finite number >= 0, got {gain!r}")
+    g = finite_number("gain", gain)
+    if g < 0:
+        raise InputValueError(f"gain must be a finite number >= 0, got {gain!r}")
     return g
 
 
@@ -176,7 +174,7 @@ def _step_inputs(J, e, q, lower, upper):
     e = finite_vector("e", e, m, f"J's {m} rows")
     lower, upper = _limits(lower, upper)
     if lower.size != n:
-        raise ValueError(f"J has {n} columns (joints) but the limits are for {lower.size} joints")
+        raise InputValueError(f"J has {n} columns (joints) but the limits are for {lower.size} joints")
     q = finite_vector("q", q, n, f"J's {n} columns")
     return J, e, q, lower, upper
 
@@ -214,7 +212,7 @@ def naive_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPI
     scale = 1.0 if alpha is None else 1.0 / positive_number("alpha", alpha)
 
     def step(J, e, q):  # called by the solver with its own valid arrays: checked once above, not per call
-        return dls_step_unchecked(J, e, lam) + scale * _centring_bias(q, lower, upper, gain, normalise)
+        return _dls_step(J, e, lam) + scale * _centring_bias(q, lower, upper, gain, normalise)
 
     step.__name__ = "naive_bias"
     return step
@@ -233,7 +231,7 @@ def projected_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_D
 
     def step(J, e, q):  # called by the solver with its own valid arrays: checked once above, not per call
         b = _centring_bias(q, lower, upper, gain, normalise)
-        return dls_step_unchecked(J, e, lam) + _projector(J, rcond) @ b
+        return _dls_step(J, e, lam) + _projector(J, rcond) @ b
 
     step.__name__ = "projected_bias"
     return step
@@ -248,6 +246,8 @@ def naive_equilibrium_error(J, q, lower, upper, *, gain: float = CENTRE_GAIN, la
     """
     J = finite_matrix("J", J)
     lower, upper = _limits(lower, upper)
+    if J.shape[1] != lower.size:
+        raise InputValueError(f"J has {J.shape[1]} columns (joints) but lower and upper hold {lower.size} limits")
     b = joint_centring_bias(q, lower, upper, gain)
     m = J.shape[0]
     return -(J @ J.T + lam**2 * np.eye(m)) @ (np.linalg.pinv(J).T @ b)
@@ -274,7 +274,7 @@ class RecordingStep:
 
     def __init__(self, step: Step) -> None:
         if not callable(step):
-            raise TypeError(f"step must be a callable (J, e, q) -> Δq, got {step!r}")
+            raise InputTypeError(f"step must be a callable (J, e, q) -> Δq, got {step!r}")
         self.step = step
         self.qs: list[np.ndarray] = []
         self._last_e: np.ndarray | None = None

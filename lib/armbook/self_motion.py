@@ -20,12 +20,21 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector, positive_number
+from armbook._checks import finite_vector, one_of, positive_number, whole_number
 from armbook.arm import ArmState
+from armbook.errors import InputTypeError, InputValueError
 from armbook.jacobian import PLANE_ROWS
 from armbook.joints import check_q
-from armbook.redundancy import CENTRE_GAIN, RANK_RCOND, joint_centring_bias, nullspace_projector
+from armbook.redundancy import (
+    CENTRE_GAIN,
+    RANK_RCOND,
+    joint_centring_bias,
+    nullspace_projector,
+)
 from armbook.singularity import check_rcond
+
+#: The most integration steps one call may take (a path each way, or settle): a bound on the run time.
+MAX_STEPS = 100_000
 
 
 @dataclass
@@ -68,11 +77,13 @@ class SelfMotion:
 
     def __init__(self, model: mujoco.MjModel, site: str, joints: list[str] | None = None, plane: str | None = None,
                  rcond: float = RANK_RCOND) -> None:
+        if not isinstance(site, str):
+            raise InputTypeError(f"site must be a site name, got {site!r}")
         self.arm = ArmState(model, site, joints)
         self.model, self.site, self.joints = model, site, self.arm.joints
         self.lower, self.upper, self.limited = self.arm.lower, self.arm.upper, self.arm.limited
-        if plane is not None and plane not in PLANE_ROWS:
-            raise ValueError(f"plane must be one of {', '.join(PLANE_ROWS)} or None, got {plane!r}")
+        if plane is not None:
+            one_of("plane", plane, tuple(PLANE_ROWS))
         self.rows = None if plane is None else list(PLANE_ROWS[plane])
         self.plane = plane
         self.rcond = check_rcond(rcond)
@@ -117,7 +128,14 @@ class SelfMotion:
         it moves q perpendicular to the null space and leaves the self-motion itself alone.
         ``frozen`` (bool per joint): joints that must not move (their columns of J are zeroed).
         """
-        q = np.array(q, dtype=float)
+        q = finite_vector("q", q, self.n, f"the {self.n} joints").copy()
+        m = 3 if self.rows is None else len(self.rows)
+        p_hold = finite_vector("p_hold", p_hold, m, f"the task's {m} coordinates")
+        iterations = whole_number("iterations", iterations)
+        if frozen is not None:
+            frozen = np.asarray(frozen)
+            if frozen.dtype != bool or frozen.shape != (self.n,):
+                raise InputValueError(f"frozen must be {self.n} booleans (one per joint), got {frozen!r}")
         for _ in range(iterations):
             J = self.jacobian(q)
             if frozen is not None:
@@ -160,12 +178,15 @@ class SelfMotion:
         joint-space length travelled (rad), negative for the way back along -z
         (``both_ways``). A path ends at a joint limit or at |s| = s_max.
         """
-        q_start, _ = check_q(self.joints, q_start)
+        q_start, _ = check_q(self.joints, q_start, name="q_start")
         z = finite_vector("z", z, self.n, f"the {self.n} joints")
         if np.linalg.norm(z) == 0:
-            raise ValueError("z must be a non-zero joint direction")
+            raise InputValueError("z must be a non-zero joint direction")
         h = positive_number("h", h)
         s_max = positive_number("s_max", s_max)
+        if s_max / h > MAX_STEPS:
+            raise InputValueError(f"s_max / h = {s_max / h:.3g} steps each way; at most {MAX_STEPS:,} "
+                                  "(take a larger h or a smaller s_max)")
         Q_f, d_f, stop_f = self._walk(q_start, z, h, s_max, correct)
         if both_ways:
             Q_b, d_b, stop_b = self._walk(q_start, -z, h, s_max, correct)
@@ -187,9 +208,13 @@ class SelfMotion:
         it, and a joint on a limit that the step pushes outwards is held (its column of J is
         zeroed, N recomputed, and the other joints do the null-space motion without it).
         """
-        q, _ = check_q(self.joints, q_start)
+        q, _ = check_q(self.joints, q_start, name="q_start")
+        gain = positive_number("gain", gain)
+        steps = whole_number("steps", steps)
+        if steps > MAX_STEPS:
+            raise InputValueError(f"steps must be at most {MAX_STEPS:,}, got {steps:,}")
         p_hold = self.tip(q)
-        for _ in range(int(steps)):
+        for _ in range(steps):
             b = joint_centring_bias(q, self.lower, self.upper, gain, normalise=normalise)
             J = self.jacobian(q)
             frozen = np.zeros(self.n, dtype=bool)

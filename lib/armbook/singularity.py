@@ -36,7 +36,8 @@ import math
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_matrix, finite_vector
+from armbook._checks import finite_number, finite_matrix, finite_vector, float_array
+from armbook.errors import InputTypeError, InputValueError
 from armbook.jacobian import site_jacobian, task_rows
 from armbook.joints import path_joints
 from armbook.so3 import skew
@@ -50,15 +51,31 @@ PINV_RCOND = 1e-15
 
 
 def _damping(lam) -> float:
-    try:
-        lam = float(lam)
-    except (TypeError, ValueError):
-        raise TypeError(f"the damping λ must be a number, got {lam!r}") from None
-    if not math.isfinite(lam) or lam <= 0:
-        raise ValueError(f"the damping λ must be a finite number > 0, got {lam}")
-    if lam * lam < np.finfo(float).tiny:
-        raise ValueError(f"the damping λ = {lam} is so small that λ² underflows to 0; use λ >= 1e-150")
+    """λ (lam) as a float: finite, > 0, and with λ² neither underflowing to 0 nor overflowing."""
+    lam = finite_number("lam", lam, "the damping λ")
+    if not 1e-150 <= lam <= 1e150:
+        raise InputValueError(f"lam (the damping λ) must be a number > 0 in [1e-150, 1e150], so that λ² is finite "
+                              f"and > 0; got {lam}")
     return lam
+
+
+def _singular_values_given(sigma) -> np.ndarray:
+    sigma = float_array("sigma", sigma)
+    if np.any(sigma < 0) or not np.all(np.isfinite(sigma)):
+        raise InputValueError(f"sigma (singular values) must be finite and >= 0, got {sigma}")
+    return sigma
+
+
+def _step_sizes(dx_norm, sigma: np.ndarray):
+    """|Δx| (m): one number, or one per singular value in ``sigma``."""
+    dx_norm = float_array("dx_norm", dx_norm)
+    if not np.all(np.isfinite(dx_norm)):
+        raise InputValueError(f"dx_norm (|Δx|, m) must be finite, got {dx_norm}")
+    if dx_norm.ndim == 0:
+        return abs(float(dx_norm))
+    if dx_norm.shape != sigma.shape:
+        raise InputValueError(f"dx_norm must be one number or one per singular value {sigma.shape}, got {dx_norm.shape}")
+    return np.abs(dx_norm)
 
 
 def check_rcond(rcond) -> float:
@@ -66,9 +83,9 @@ def check_rcond(rcond) -> float:
     try:
         rcond = float(rcond)
     except (TypeError, ValueError):
-        raise TypeError(f"rcond must be a number, got {rcond!r}") from None
+        raise InputTypeError(f"rcond must be a number, got {rcond!r}") from None
     if not math.isfinite(rcond) or not 0 <= rcond < 1:
-        raise ValueError(f"rcond must be a relative cut-off in [0, 1), got {rcond}")
+        raise InputValueError(f"rcond must be a relative cut-off in [0, 1), got {rcond}")
     return rcond
 
 
@@ -101,7 +118,7 @@ def sigma_min(J, plane: str | None = None, *, allow_zero_rows: bool = False) -> 
     J = _rows(J, plane)
     zero = [k for k in range(J.shape[0]) if not np.any(J[k])]
     if plane is None and zero and not allow_zero_rows and J.shape[0] <= J.shape[1]:
-        raise ValueError(
+        raise InputValueError(
             f"row(s) {zero} of J are exactly zero, so its smallest singular value is 0 by construction. "
             "For a planar arm pass plane='xz' (see motion_plane); pass allow_zero_rows=True to get that 0 anyway")
     return float(singular_values(J)[-1])
@@ -151,10 +168,10 @@ def dls_step(J, dx, lam: float) -> np.ndarray:
     Δq = Σ_i σ_i/(σ_i² + λ²) v_i u_iᵀ Δx, which needs only σ_i² + λ² > 0.
     """
     J = finite_matrix("J", J)
-    return dls_step_unchecked(J, finite_vector("dx", dx, J.shape[0], f"J's {J.shape[0]} rows"), _damping(lam))
+    return _dls_step(J, finite_vector("dx", dx, J.shape[0], f"J's {J.shape[0]} rows"), _damping(lam))
 
 
-def dls_step_unchecked(J: np.ndarray, dx: np.ndarray, lam: float) -> np.ndarray:
+def _dls_step(J: np.ndarray, dx: np.ndarray, lam: float) -> np.ndarray:
     """:func:`dls_step` without the input checks, for a solver whose J, Δx and λ (> 0) are its
     own, already-valid float arrays (it is called once per iteration, and the checks cost more
     than the linear solve)."""
@@ -177,11 +194,10 @@ def pinv_gain(sigma, dx_norm: float = 1.0):
 
     Infinite at σ = 0 (the formula; np.linalg.pinv itself cuts that direction to 0).
     """
-    sigma = np.asarray(sigma, dtype=float)
-    if np.any(sigma < 0) or not np.all(np.isfinite(sigma)):
-        raise ValueError("singular values must be finite and >= 0")
+    sigma = _singular_values_given(sigma)
+    dx_norm = _step_sizes(dx_norm, sigma)
     with np.errstate(divide="ignore"):
-        return abs(dx_norm) / sigma
+        return dx_norm / sigma
 
 
 def dls_gain(sigma, lam: float, dx_norm: float = 1.0):
@@ -189,11 +205,11 @@ def dls_gain(sigma, lam: float, dx_norm: float = 1.0):
 
     ≈ |Δx|/σ (like pinv) for σ ≫ λ, ≈ σ|Δx|/λ² → 0 for σ ≪ λ, at most |Δx|/(2λ) at σ = λ.
     """
-    sigma = np.asarray(sigma, dtype=float)
-    if np.any(sigma < 0) or not np.all(np.isfinite(sigma)):
-        raise ValueError("singular values must be finite and >= 0")
-    lam = _damping(lam)
-    return sigma * abs(dx_norm) / (sigma**2 + lam**2)
+    sigma = _singular_values_given(sigma)
+    lam, dx_norm = _damping(lam), _step_sizes(dx_norm, sigma)
+    huge = sigma > 1e150  # σ² would overflow: there σ/(σ² + λ²) = 1/σ to the last digit
+    with np.errstate(over="ignore"):
+        return np.where(huge, dx_norm / np.where(huge, sigma, 1.0), sigma * dx_norm / (sigma**2 + lam**2))
 
 
 def dls_gain_max(lam: float, dx_norm: float = 1.0) -> tuple[float, float]:
@@ -202,7 +218,7 @@ def dls_gain_max(lam: float, dx_norm: float = 1.0) -> tuple[float, float]:
     d/dσ [σ/(σ²+λ²)] = (λ² - σ²)/(σ²+λ²)² = 0 at σ = λ, giving λ/(2λ²) = 1/(2λ).
     """
     lam = _damping(lam)
-    return lam, abs(dx_norm) / (2 * lam)
+    return lam, abs(finite_number("dx_norm", dx_norm, "m")) / (2 * lam)
 
 
 def step_norms(J, dx, lam: float, rcond: float = PINV_RCOND) -> tuple[float, float]:
@@ -245,6 +261,6 @@ def shift_reference(J6, r) -> np.ndarray:
     """
     J6 = finite_matrix("J6", J6)
     if J6.shape[0] != 6:
-        raise ValueError(f"J6 must have 6 rows [J_pos; J_rot], got shape {J6.shape}")
+        raise InputValueError(f"J6 must have 6 rows [J_pos; J_rot], got shape {J6.shape}")
     r = finite_vector("r", r, 3)
     return np.vstack([J6[:3] - skew(r) @ J6[3:], J6[3:]])

@@ -19,17 +19,14 @@ import mujoco
 import numpy as np
 
 from armbook.arm import ArmState
+from armbook.errors import ControlRangeError, InputTypeError, InputValueError
 from armbook.joints import Joint, get_q
-
-
-class ControlRangeError(ValueError):
-    """A demo was given a starting value that its control cannot show."""
 
 
 def checked_value(description: str, value, lo: float, hi: float) -> float:
     """``value`` as a float if it is a finite real number in [lo, hi]; else a clear error."""
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{description}: expected a real number, got {value!r}")
+        raise InputTypeError(f"{description}: expected a real number, got {value!r}")
     value = float(value)
     if not math.isfinite(value):
         raise ControlRangeError(f"{description}: {value} is not a finite number")
@@ -56,7 +53,7 @@ def value_slider(description: str, value, lo: float, hi: float, step: float, fmt
         return widgets.IntSlider(value=int(value), min=int(lo), max=int(hi), step=int(step), **common)
     if log:
         if lo <= 0:
-            raise ValueError(f"{description}: a log slider needs a positive lower end, got {lo:g}")
+            raise InputValueError(f"{description}: a log slider needs a positive lower end, got {lo:g}")
         return widgets.FloatLogSlider(value=value, base=10, min=math.log10(lo), max=math.log10(hi), step=step,
                                       readout_format=fmt, **common)
     return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, readout_format=fmt, **common)
@@ -116,7 +113,7 @@ class JointSliders:
         """Move every slider to the joint vector ``q`` (model units) with one update."""
         q = np.asarray(q, float)
         if q.shape != (len(self.joints),):
-            raise ValueError(f"expected {len(self.joints)} joint values, got shape {q.shape}")
+            raise InputValueError(f"expected {len(self.joints)} joint values, got shape {q.shape}")
         shown = []  # checked first, so that a bad value leaves every slider as it was
         for j, v in zip(self.joints, q):
             slider = self.sliders[j.name]

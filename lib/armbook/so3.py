@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 
 from armbook._checks import finite_number, finite_vector, float_array
+from armbook.errors import InputValueError
 
 #: How far RᵀR may be from I (and a quaternion's norm from 1) before the input is rejected.
 ROTATION_TOLERANCE = 1e-6
@@ -48,7 +49,7 @@ def check_rotation(R, name: str = "R") -> np.ndarray:
     R = float_array(name, R, (3, 3))
     problem = _rotation_problem(R.tolist())
     if problem:
-        raise ValueError(f"{name} {problem}")
+        raise InputValueError(f"{name} {problem}")
     return R
 
 
@@ -86,7 +87,7 @@ def rot_axis(axis, theta: float) -> np.ndarray:
     theta = finite_number("theta", theta, "rad")
     n = np.linalg.norm(a)
     if n < 1e-12:
-        raise ValueError("axis must be a non-zero vector")
+        raise InputValueError("axis must be a non-zero vector")
     K = skew(a / n)
     return np.eye(3) + np.sin(theta) * K + (1.0 - np.cos(theta)) * (K @ K)
 
@@ -144,7 +145,7 @@ def wrap_angle(theta):
     """``theta`` (rad, a number or an array) moved by whole turns into [-π, π)."""
     theta = float_array("theta", theta)
     if not np.all(np.isfinite(theta)):
-        raise ValueError(f"theta must be finite, got {theta}")
+        raise InputValueError(f"theta must be finite, got {theta}")
     wrapped = (theta + math.pi) % (2.0 * math.pi) - math.pi
     return float(wrapped) if wrapped.ndim == 0 else wrapped
 
@@ -152,8 +153,11 @@ def wrap_angle(theta):
 def angle_difference(q_a, q_b) -> np.ndarray:
     """q_a - q_b per joint, wrapped into [-π, π): how far apart two angle vectors are modulo 2π."""
     q_a, q_b = float_array("q_a", q_a), float_array("q_b", q_b)
+    for name, q in (("q_a", q_a), ("q_b", q_b)):
+        if not np.all(np.isfinite(q)):
+            raise InputValueError(f"{name} must be finite, got {q}")
     if q_a.shape != q_b.shape:
-        raise ValueError(f"q_a and q_b must have the same shape, got {q_a.shape} and {q_b.shape}")
+        raise InputValueError(f"q_a and q_b must have the same shape, got {q_a.shape} and {q_b.shape}")
     return wrap_angle(q_a - q_b)
 
 # --- quaternions ----------------------------------------------------------------------------
@@ -167,7 +171,7 @@ def normalize_quat(quat) -> np.ndarray:
     q = finite_vector("quat", quat, 4)
     n = float(np.linalg.norm(q))
     if n < 1e-9:
-        raise ValueError("quat must be non-zero to be normalised")
+        raise InputValueError("quat must be non-zero to be normalised")
     return q / n
 
 
@@ -176,7 +180,7 @@ def quat_to_mat(quat) -> np.ndarray:
     q = finite_vector("quat", quat, 4)
     n = np.linalg.norm(q)
     if abs(n - 1.0) > ROTATION_TOLERANCE:
-        raise ValueError(f"quat must be a unit quaternion (w, x, y, z), its norm is {n:.6g} "
+        raise InputValueError(f"quat must be a unit quaternion (w, x, y, z), its norm is {n:.6g} "
                          "(normalize_quat(quat) rescales it if that is what you mean)")
     R = np.zeros(9)
     mujoco.mju_quat2Mat(R, q / n)

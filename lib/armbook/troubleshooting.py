@@ -23,8 +23,16 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_matrix, finite_vector, float_array, positive_number, whole_number
+from armbook.models import check_data
+from armbook._checks import (
+    finite_matrix,
+    finite_vector,
+    float_array,
+    positive_number,
+    whole_number,
+)
 from armbook.arm import ArmState
+from armbook.errors import InputTypeError, InputValueError
 from armbook.singularity import dls_step, pinv_step
 from armbook.so3 import angle_difference
 
@@ -89,10 +97,12 @@ def naive_ik(model: mujoco.MjModel, data: mujoco.MjData, target, *, site: str, q
     overwritten (it holds the last iterate on return).
     """
     if step not in STEPS:
-        raise ValueError(f"step must be one of {', '.join(STEPS)}, got {step!r}")
+        raise InputValueError(f"step must be one of {', '.join(STEPS)}, got {step!r}")
     iterations = whole_number("iterations", iterations)
     alpha, tol = positive_number("alpha", alpha), positive_number("tol", tol)
-    arm = ArmState(model, site, data=data)
+    if not isinstance(site, str):
+        raise InputTypeError(f"site must be a site name, got {site!r}")
+    arm = ArmState(model, site, data=check_data(model, data))
     p_target = finite_vector("target", target, 3)
     q = finite_vector("q0", q0, arm.n).copy()
     lower, upper = arm.lower, arm.upper

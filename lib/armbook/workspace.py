@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from armbook._checks import finite_vector, positive_length
+from armbook._checks import finite_vector, positive_length, whole_number
+from armbook.errors import InputValueError
 
 #: Points this close (m) to a boundary circle count as on it, so that round-off does not
 #: turn a fully stretched arm's own tip into "unreachable".
@@ -83,10 +84,10 @@ def quick_distance_test(p_target, p_base, link_lengths) -> QuickVerdict:
     sufficient: passing it does not mean the target can be reached.
     """
     p_target = finite_vector("p_target", p_target)
-    p_base = finite_vector("p_base", p_base, p_target.shape[0])
+    p_base = finite_vector("p_base", p_base, p_target.shape[0], f"p_target's {p_target.shape[0]} coordinates")
     lengths = [positive_length(f"link length {i + 1}", L) for i, L in enumerate(np.atleast_1d(link_lengths))]
     if not lengths:
-        raise ValueError("link_lengths must hold at least one length")
+        raise InputValueError("link_lengths must hold at least one length")
     distance = float(np.linalg.norm(p_target - p_base))
     total = float(sum(lengths))
     return QuickVerdict(distance > total + BOUNDARY_TOL, distance, total)
@@ -97,10 +98,11 @@ def raster_2link(n_steps: int, q_lower=(-math.pi, -math.pi), q_upper=(math.pi, m
 
     Moving along it fills the workspace row by row; used to "explore" the reachable set.
     """
-    if n_steps < 2:
-        raise ValueError(f"n_steps must be at least 2, got {n_steps}")
+    n_steps, turns = whole_number("n_steps", n_steps, 2), whole_number("turns", turns)
     s = np.linspace(0.0, 1.0, n_steps)
-    lo, hi = np.asarray(q_lower, float), np.asarray(q_upper, float)
+    lo, hi = finite_vector("q_lower", q_lower, 2), finite_vector("q_upper", q_upper, 2)
+    if np.any(hi <= lo):
+        raise InputValueError(f"q_upper must exceed q_lower for both joints, got {lo} and {hi}")
     q1 = lo[0] + (hi[0] - lo[0]) * (1 - np.abs(((s * turns) % 2) - 1))  # triangle wave
     q2 = lo[1] + (hi[1] - lo[1]) * s
     return np.column_stack([q1, q2])

@@ -7,7 +7,7 @@ joint configurations q, computing the tool position p_world = FK(q) for each (ba
 * :func:`reach_statistics`: distances r = |p_world - p_base| (m), heights, and how many
   points lie within a given sphere (the quick distance test's);
 * :func:`slice_mask`, :func:`density_grid` and :func:`slab_grid`: a thin slab of the cloud and
-  its 2-D histogram, and :func:`compare_map` to compare two clouds cell by cell;
+  its 2-D histogram;
 * :func:`occupancy` and :func:`hole_report`: the cloud as voxels, and the voxels that the arm
   without joint limits reaches but the real arm never does.
 
@@ -25,7 +25,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from armbook._checks import finite_matrix, finite_number, finite_vector, point_cloud, positive_length, whole_number
+from armbook._checks import (
+    finite_matrix,
+    finite_number,
+    finite_vector,
+    instance,
+    point_cloud,
+    positive_length,
+    whole_number,
+)
+from armbook.errors import InputTypeError, InputValueError
 from armbook.fk import KinematicChain
 
 _AXES = {"x": 0, "y": 1, "z": 2}
@@ -37,9 +46,6 @@ _INDEX_SPAN = 1 << 21
 #: Distances this close (m) to a sphere's radius count as inside it (round-off in FK).
 RADIUS_TOL = 1e-9
 
-#: Categories of a :func:`compare_map` cell.
-NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED = range(5)
-
 
 def _axis(axis) -> int:
     """An axis given as "x"/"y"/"z" or 0/1/2, as its index."""
@@ -47,7 +53,7 @@ def _axis(axis) -> int:
         return _AXES[axis.lower()]
     if isinstance(axis, (int, np.integer)) and not isinstance(axis, bool) and 0 <= int(axis) <= 2:
         return int(axis)
-    raise ValueError(f"axis must be 'x', 'y', 'z' or 0, 1, 2, got {axis!r}")
+    raise InputValueError(f"axis must be 'x', 'y', 'z' or 0, 1, 2, got {axis!r}")
 
 
 # --- sampling ---------------------------------------------------------------------------------
@@ -64,7 +70,7 @@ def wrap_into_limits(Q, lower, upper) -> tuple[np.ndarray, np.ndarray]:
     n = Q.shape[1]
     lower, upper = finite_vector("lower", lower, n, f"Q's {n} columns"), finite_vector("upper", upper, n, f"Q's {n} columns")
     if np.any(upper < lower):
-        raise ValueError(f"every upper limit must be >= its lower limit, got lower {lower} and upper {upper}")
+        raise InputValueError(f"every upper limit must be >= its lower limit, got lower {lower} and upper {upper}")
     Q_wrapped = lower + np.mod(Q - lower, 2 * np.pi)
     inside = np.all(Q_wrapped <= upper, axis=1)
     return Q_wrapped, inside
@@ -110,8 +116,10 @@ def sample_workspace(chain: KinematicChain, n: int, seed: int) -> WorkspaceSampl
     cell by cell. Expect a fraction Π_i min(1, (upper_i - lower_i) / 2π) of rows in limits.
     """
     n = whole_number("n", n)
+    instance("chain", chain, KinematicChain, " (KinematicChain.from_model)")
+    seed = whole_number("seed", seed, 0)
     if any(j.kind != "hinge" for j in chain.joints):
-        raise ValueError("sample_workspace needs a chain of hinges only; "
+        raise InputValueError("sample_workspace needs a chain of hinges only; "
                          f"got {', '.join(f'{j.name} ({j.kind})' for j in chain.joints)}")
     rng = np.random.default_rng(seed)
     Q = chain.sample_q(n, rng, limits=False)
@@ -170,7 +178,7 @@ def reach_statistics(p_world, p_base, radius: float | None = None,
     p_world = np.asarray(p_world, dtype=float)
     pct = [float(v) for v in np.atleast_1d(percentiles)]
     if any(not 0 <= v <= 100 for v in pct):
-        raise ValueError(f"percentiles must lie in [0, 100], got {pct}")
+        raise InputValueError(f"percentiles must lie in [0, 100], got {pct}")
     values = np.percentile(r, pct) if pct else []
     within = None
     if radius is not None:
@@ -227,23 +235,28 @@ def density_grid(p_world, plane: Sequence[str] = ("x", "z"), bins=72, range=None
     else:
         p_world = point_cloud("p_world", p_world)
     if isinstance(plane, str) or len(plane) != 2:
-        raise ValueError(f"plane must be a pair of axis names such as ('x', 'z'), got {plane!r}")
+        raise InputValueError(f"plane must be a pair of axis names such as ('x', 'z'), got {plane!r}")
     a, b = _axis(plane[0]), _axis(plane[1])
     if a == b:
-        raise ValueError(f"plane needs two different axes, got {plane!r}")
-    nb = (bins, bins) if isinstance(bins, (int, np.integer)) and not isinstance(bins, bool) else tuple(bins)
+        raise InputValueError(f"plane needs two different axes, got {plane!r}")
+    if isinstance(bins, (int, np.integer)) and not isinstance(bins, bool):
+        nb = (bins, bins)
+    elif isinstance(bins, (tuple, list)):
+        nb = tuple(bins)
+    else:
+        raise InputValueError(f"bins must be an int or a pair of ints, got {bins!r}")
     if len(nb) != 2:
-        raise ValueError(f"bins must be an int or a pair of ints, got {bins!r}")
+        raise InputValueError(f"bins must be an int or a pair of ints, got {bins!r}")
     nb = tuple(whole_number("bins", v) for v in nb)
     if range is None:
         range = [(p_world[:, k].min(), p_world[:, k].max()) for k in (a, b)]
     limits = np.asarray(range, dtype=float)
     if limits.shape != (2, 2) or not np.all(np.isfinite(limits)):
-        raise ValueError(f"range must be ((a_min, a_max), (b_min, b_max)) of finite numbers, got {range!r}")
+        raise InputValueError(f"range must be ((a_min, a_max), (b_min, b_max)) of finite numbers, got {range!r}")
     limits = limits.copy()
     for k in (0, 1):
         if limits[k, 1] < limits[k, 0]:
-            raise ValueError(f"range for axis {plane[k]!r} must have min <= max, got {tuple(limits[k])}")
+            raise InputValueError(f"range for axis {plane[k]!r} must have min <= max, got {tuple(limits[k])}")
         if limits[k, 1] == limits[k, 0]:  # as histogram2d: widen an empty range by 0.5 on each side
             limits[k] += (-0.5, 0.5)
     edges = [np.linspace(limits[k, 0], limits[k, 1], nb[k] + 1) for k in (0, 1)]
@@ -269,24 +282,8 @@ def slab_grid(p_world, plane: Sequence[str], value: float, half_width: float, bi
 
 def probability_density(grid: DensityGrid, n_total: int, half_width: float) -> np.ndarray:
     """counts / (n_total · cell area · slab thickness): the tool position's probability density in 1/m³."""
+    instance("grid", grid, DensityGrid, " (from density_grid or slab_grid)")
     return grid.counts / (whole_number("n_total", n_total) * grid.cell_area * 2 * positive_length("half_width", half_width))
-
-
-def compare_map(limited: DensityGrid, unlimited: DensityGrid, min_count: int) -> np.ndarray:
-    """Per cell one of NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED: which of two clouds reach it.
-
-    LOST: at least ``min_count`` samples without limits and none with; UNSURE: some samples
-    without limits, fewer than ``min_count``, and none with (too few to tell).
-    """
-    if limited.counts.shape != unlimited.counts.shape:
-        raise ValueError(f"the grids differ in shape: {limited.counts.shape} and {unlimited.counts.shape}")
-    a, b = limited.counts > 0, unlimited.counts > 0
-    out = np.full(limited.counts.shape, NEITHER)
-    out[a & b] = BOTH
-    out[~a & b] = UNSURE
-    out[~a & (unlimited.counts >= whole_number("min_count", min_count))] = LOST
-    out[a & ~b] = ONLY_LIMITED
-    return out
 
 
 # --- voxels and holes -------------------------------------------------------------------------
@@ -332,7 +329,7 @@ def occupancy(p_world, voxel: float, origin=(0.0, 0.0, 0.0)) -> Occupancy:
     origin = finite_vector("origin", origin, 3)
     ijk = np.floor((p_world - origin) / voxel)
     if np.abs(ijk).max() >= _INDEX_OFFSET:
-        raise ValueError(f"the points span more than {_INDEX_OFFSET} voxels of {voxel} m from the origin; use a larger voxel")
+        raise InputValueError(f"the points span more than {_INDEX_OFFSET} voxels of {voxel} m from the origin; use a larger voxel")
     ijk = ijk.astype(np.int64) + _INDEX_OFFSET
     codes = ijk[:, 0] + _INDEX_SPAN * ijk[:, 1] + _INDEX_SPAN**2 * ijk[:, 2]
     codes, counts = np.unique(codes, return_counts=True)
@@ -383,9 +380,9 @@ def hole_report(limited: Occupancy, unlimited: Occupancy, min_count: int = 1) ->
     """
     for name, occ in (("limited", limited), ("unlimited", unlimited)):
         if not isinstance(occ, Occupancy):
-            raise TypeError(f"{name} must be an Occupancy (from occupancy()), got {type(occ).__name__}")
+            raise InputTypeError(f"{name} must be an Occupancy (from occupancy()), got {type(occ).__name__}")
     if limited.voxel != unlimited.voxel or not np.array_equal(limited.origin, unlimited.origin):
-        raise ValueError(f"both occupancies need the same grid; got voxels {limited.voxel} and {unlimited.voxel} m, "
+        raise InputValueError(f"both occupancies need the same grid; got voxels {limited.voxel} and {unlimited.voxel} m, "
                          f"origins {limited.origin} and {unlimited.origin}")
     min_count = whole_number("min_count", min_count)
     considered = unlimited.codes[unlimited.counts >= min_count]

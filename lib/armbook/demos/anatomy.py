@@ -17,8 +17,9 @@ import numpy as np
 
 from armbook.anatomy import axis_angle_deg
 from armbook.arm import ArmState
-from armbook.interactive import Demo
+from armbook.errors import InputValueError
 from armbook.frames import Pose, site_pose
+from armbook.interactive import Demo
 from armbook.joints import get_q
 from armbook.models import joint_id
 from armbook.sliders import JointSliders
@@ -45,7 +46,7 @@ def joint_axes_overlay(model: mujoco.MjModel, data: mujoco.MjData, colours: Mapp
     """
     ids = [joint_id(model, name) for name in colours]
     if len(half_lengths) < len(ids) or len(radii) < len(ids):
-        raise ValueError(f"need a half-length and a radius for each of the {len(ids)} joints")
+        raise InputValueError(f"need a half-length and a radius for each of the {len(ids)} joints")
     styles = list(zip(ids, colours.values(), half_lengths, radii))
 
     def draw(scene: mujoco.MjvScene) -> None:
@@ -74,10 +75,10 @@ class GripperSlider:
         self.joints = self.fingers.joints
         not_slides = [j.name for j in self.joints if j.kind != "slide"]
         if not_slides:
-            raise ValueError(f"a gripper is driven by slide joints; {', '.join(not_slides)} are not slides")
+            raise InputValueError(f"a gripper is driven by slide joints; {', '.join(not_slides)} are not slides")
         lower, upper = max(j.lower for j in self.joints), min(j.upper for j in self.joints)
         if lower >= upper:
-            raise ValueError(f"the finger ranges of {', '.join(finger_names)} do not overlap")
+            raise InputValueError(f"the finger ranges of {', '.join(finger_names)} do not overlap")
         self.on_change = list(on_change or [])
         w0 = float(np.clip(get_q(data, self.joints).mean(), lower, upper))
         self.slider = widgets.FloatSlider(
@@ -101,7 +102,7 @@ class GripperSlider:
         Centre distance along the first finger's opening axis minus each box's half-width along it.
         """
         if len(self._bodies) != 2:
-            raise ValueError("pad_gap() is defined for a two-finger gripper")
+            raise InputValueError("pad_gap() is defined for a two-finger gripper")
         axis = self.data.xaxis[self._jids[0]]
         centre_distance = float((self.data.xpos[self._bodies[0]] - self.data.xpos[self._bodies[1]]) @ axis)
         half_widths = []
@@ -109,7 +110,7 @@ class GripperSlider:
             boxes = [g for g in range(self.model.ngeom)
                      if self.model.geom_bodyid[g] == b and self.model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX]
             if not boxes:
-                raise ValueError("pad_gap() needs a box geom on each finger")
+                raise InputValueError("pad_gap() needs a box geom on each finger")
             R = self.data.geom_xmat[boxes[0]].reshape(3, 3)
             half_widths.append(float(np.abs(R.T @ axis) @ self.model.geom_size[boxes[0]]))
         return centre_distance - sum(half_widths)

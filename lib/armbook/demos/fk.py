@@ -8,15 +8,15 @@ import math
 import ipywidgets as widgets
 import numpy as np
 
-from armbook.interactive import Demo
 from armbook.dh import dh_frames_world, dh_table_from_model
-from armbook.planar import fk_2link
 from armbook.frames import make_transform, transform_point
-from armbook.so3 import rot_y
+from armbook.interactive import Demo
 from armbook.joints import get_q
 from armbook.models import load, site_id
+from armbook.planar import fk_2link
 from armbook.plots import FigureView, xz_plane_axes
 from armbook.sliders import JointSliders, value_slider
+from armbook.so3 import rot_y
 from armbook.view import FreeCamera, MujocoView, add_arrow
 
 LINK1_COLOUR, LINK2_COLOUR = "tab:blue", "tab:green"

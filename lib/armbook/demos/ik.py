@@ -13,9 +13,10 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from armbook.arm import ArmState
-from armbook.interactive import Demo
+from armbook.errors import InputValueError
 from armbook.ik import IKResult, IKSolver
 from armbook.ik_analytic import AnalyticIK, SphericalWristIK
+from armbook.interactive import Demo
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
@@ -110,7 +111,7 @@ def solution_browser(T_world_tcp, *, camera: str | FreeCamera = CAMERA) -> Demo:
     ik = SphericalWristIK(model, "end_effector")
     result = ik.solve(T_world_tcp)
     if not result.solutions:
-        raise ValueError(f"no solution to browse: {result.reason}")
+        raise InputValueError(f"no solution to browse: {result.reason}")
     T = result.target
     tool_dir = T[:3, :3] @ np.array([-1.0, 0.0, 0.0])  # the tool points along -X of the TCP frame in arm6
 

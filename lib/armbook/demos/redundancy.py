@@ -21,13 +21,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from armbook.arm import ArmState
-from armbook.interactive import Demo
 from armbook.ik import IKResult
+from armbook.interactive import Demo
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.redundancy import limit_margins
 from armbook.self_motion import SelfMotion, SelfMotionPath
-from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
 from armbook.sliders import value_slider
+from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
 from armbook.view import MujocoView, add_sphere
 
 #: One colour per variant, used in every figure of the chapter.

@@ -18,8 +18,9 @@ import mujoco
 import numpy as np
 from matplotlib.ticker import NullLocator
 
-from armbook.interactive import Demo
 from armbook.arm import ArmState
+from armbook.errors import InputValueError
+from armbook.interactive import Demo
 from armbook.joints import scalar_joints
 from armbook.models import body_id, joint_id, load, site_id
 from armbook.planar import planar_chain_points
@@ -34,7 +35,13 @@ from armbook.singularity import (
     singular_values,
 )
 from armbook.sliders import value_slider
-from armbook.studies.ch07_singularities import SWEEP_DX, SWEEP_LAMBDA, arm6_singular_poses, near_straight_q, planar_jacobian
+from armbook.studies.ch07_singularities import (
+    SWEEP_DX,
+    SWEEP_LAMBDA,
+    arm6_singular_poses,
+    near_straight_q,
+    planar_jacobian,
+)
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_line, add_sphere
 
 PINV_COLOUR, DLS_COLOUR = "#d62728", "#1f77b4"  # matplotlib's tab:red and tab:blue, also valid CSS
@@ -238,7 +245,7 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
     model, data = load("arm6")
     poses = arm6_singular_poses(model)
     if kind not in poses:
-        raise ValueError(f"kind must be one of {', '.join(poses)}, got {kind!r}")
+        raise InputValueError(f"kind must be one of {', '.join(poses)}, got {kind!r}")
     pose = poses[kind]
     arm = ArmState(model, data=data)
     name = arm.names[pose.joint]

@@ -7,6 +7,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
+from armbook.errors import InputValueError
 from armbook.plots import DPI, StaticFigure
 
 
@@ -14,7 +15,7 @@ def error_figure(panels: Mapping[str, Mapping[str, Sequence[float]]], *, tol: fl
                  ylabel: str = "position error [m]", logy: bool = True) -> StaticFigure:
     """One panel per entry of ``panels`` (title -> {label: values per iteration}), side by side."""
     if not panels:
-        raise ValueError("panels must hold at least one panel")
+        raise InputValueError("panels must hold at least one panel")
     fig = Figure(figsize=(4.0 * len(panels), 3.0), dpi=DPI, layout="constrained")
     axes = fig.subplots(1, len(panels), squeeze=False)[0]
     for ax, (title, curves) in zip(axes, panels.items()):

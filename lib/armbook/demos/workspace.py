@@ -9,8 +9,8 @@ import numpy as np
 from matplotlib.patches import Circle
 
 from armbook.interactive import Demo
-from armbook.planar import ik_2link, planar_chain_points
 from armbook.models import load, site_id
+from armbook.planar import ik_2link, planar_chain_points
 from armbook.plots import FigureView, xz_plane_axes
 from armbook.sliders import JointSliders, value_slider
 from armbook.view import MujocoView

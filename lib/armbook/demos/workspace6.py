@@ -20,12 +20,13 @@ from matplotlib.patches import Circle, Patch
 from PIL import Image as PILImage
 
 from armbook.arm import ArmState
+from armbook.errors import InputValueError
 from armbook.interactive import Demo
 from armbook.plots import FigureView, StaticFigure
 from armbook.sliders import value_slider
+from armbook.studies.ch05_workspace_6axis import LOST, DirectionReach, compare_map
 from armbook.view import MujocoView, add_sphere
-from armbook.studies.ch05_workspace_6axis import DirectionReach
-from armbook.workspace6 import LOST, DensityGrid, compare_map, density_grid, probability_density, slab_grid
+from armbook.workspace6 import DensityGrid, density_grid, probability_density, slab_grid
 
 #: Plot windows (m) for the two slice planes: 2 cm cells over the whole reach of arm6.
 WINDOWS = {
@@ -189,7 +190,7 @@ class _SlabIndex:
     def __init__(self, p_world: np.ndarray, normal: int) -> None:
         coordinate = p_world[:, normal]
         if np.abs(coordinate).max() * _KEY_SCALE >= np.iinfo(np.int16).max:
-            raise ValueError("the slice demo needs coordinates within ±3.2 m")
+            raise InputValueError("the slice demo needs coordinates within ±3.2 m")
         keys = np.floor(coordinate * _KEY_SCALE).astype(np.int16)
         self.order = np.argsort(keys, kind="stable")  # radix sort for int16
         self.keys = keys[self.order]
@@ -218,7 +219,7 @@ class SliceExplorer:
     def __init__(self, p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np.ndarray, centre,
                  radius: float, half_width: float = 0.02, min_count: int = 5) -> None:
         if len(p_limited) != len(q_limited):
-            raise ValueError(f"p_limited and q_limited must have one row per configuration, got {len(p_limited)} "
+            raise InputValueError(f"p_limited and q_limited must have one row per configuration, got {len(p_limited)} "
                              f"and {len(q_limited)}")
         self.centre, self.radius = np.asarray(centre, float), float(radius)
         self.half_width, self.min_count = float(half_width), int(min_count)
@@ -283,7 +284,7 @@ class SliceExplorer:
     def draw(self, plane: tuple[str, str], value: float, mode: str) -> str:
         """Redraw for a slice of ``plane`` at ``value`` (m) in ``mode``; return the readout text."""
         if mode not in self.MODES:
-            raise ValueError(f"mode must be one of {self.MODES}, got {mode!r}")
+            raise InputValueError(f"mode must be one of {self.MODES}, got {mode!r}")
         plane = tuple(plane)
         lim, index, points = self._grid("with limits", plane, value)
         ax = self.view.ax

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+from armbook.errors import InputTypeError, InputValueError
 from armbook.exercises import Feedback
 from armbook.workspace import reach_report
 
@@ -21,15 +22,15 @@ def check_exercise_2(answers: Sequence[bool] | Mapping[tuple[float, float], bool
     if isinstance(answers, Mapping):
         missing = [p for p in points if p not in answers]
         if missing:
-            raise ValueError(f"answers is missing the point(s) {missing}; expected keys {points}")
+            raise InputValueError(f"answers is missing the point(s) {missing}; expected keys {points}")
         given = [answers[p] for p in points]
     else:
         given = list(answers)
         if len(given) != len(points):
-            raise ValueError(f"expected {len(points)} answers, one per point {points}, got {len(given)}")
+            raise InputValueError(f"expected {len(points)} answers, one per point {points}, got {len(given)}")
     for p, a in zip(points, given):
         if not isinstance(a, bool):
-            raise TypeError(f"the answer for {p} must be True (reachable) or False (unreachable), got {a!r}")
+            raise InputTypeError(f"the answer for {p} must be True (reachable) or False (unreachable), got {a!r}")
     lines, ok = [], True
     for p, a in zip(points, given):
         truth = reach_report(p, EXERCISE_2["L1"], EXERCISE_2["L2"])

@@ -12,7 +12,6 @@ from armbook.arm import ArmState
 from armbook.exercises import Feedback
 from armbook.jacobian import numeric_jacobian
 
-
 #: Exercise 3: a numeric Jacobian of the 3-link planar arm's tip in its "bent" keyframe, q = (0.4, -0.6, 0.3) rad.
 EXERCISE_3 = {"model": "planar_3link", "site": "tip", "keyframe": "bent"}
 

@@ -7,10 +7,10 @@ import math
 import numpy as np
 
 from armbook.arm import ArmState
+from armbook.errors import InputTypeError, InputValueError
 from armbook.exercises import Feedback
 from armbook.singularity import dls_step, pinv_step, sigma_min, singular_values
 from armbook.studies.ch07_singularities import SWEEP_DX, SWEEP_LAMBDA, near_straight_q
-
 
 #: Exercise 4: the 3-link arm at q = (ε, -ε, ε/2) with ε = 0.005 rad, asked for Δx = 1 cm along +Z.
 EXERCISE_4 = {"eps": 0.005, "dx": SWEEP_DX, "lam": SWEEP_LAMBDA, "rtol": 0.01}
@@ -55,9 +55,9 @@ def check_exercise_4(sigma_min: float, dq_pinv: float, dq_dls: float) -> Feedbac
     given = {"sigma_min": sigma_min, "dq_pinv": dq_pinv, "dq_dls": dq_dls}
     for key, value in given.items():
         if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            raise TypeError(f"{key} must be a number, got {value!r}")
+            raise InputTypeError(f"{key} must be a number, got {value!r}")
         if not math.isfinite(float(value)):
-            raise ValueError(f"{key} must be a finite number, got {value}")
+            raise InputValueError(f"{key} must be a finite number, got {value}")
     ref, rtol = exercise_4_answers(), EXERCISE_4["rtol"]
     lines, ok = [], True
 

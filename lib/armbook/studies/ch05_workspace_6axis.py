@@ -7,7 +7,8 @@ direction, and collisions, all over a sampled workspace (:mod:`armbook.workspace
 * :func:`body_point_from_site`, :func:`body_origin_chain`: points fixed to the tool's body
   (arm6's wrist centre) for many configurations;
 * :func:`angle_to_radial_deg`: which way the tool points relative to the shoulder;
-* :func:`collision_flags`: MuJoCo's collision detection per configuration.
+* :func:`collision_flags`: MuJoCo's collision detection per configuration;
+* :func:`compare_map`: which of two clouds (with and without limits) reaches each cell of a slice.
 
 Lengths in m, angles in rad unless a name says ``_deg``.
 """
@@ -21,10 +22,21 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector, float_array, point_cloud, positive_length, whole_number
+from armbook._checks import (
+    finite_vector,
+    float_array,
+    point_cloud,
+    positive_length,
+    whole_number,
+)
 from armbook.arm import ArmState
+from armbook.errors import InputTypeError, InputValueError
 from armbook.fk import KinematicChain
 from armbook.models import body_id, check_data
+from armbook.workspace6 import DensityGrid
+
+#: Categories of a :func:`compare_map` cell.
+NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED = range(5)
 
 
 @dataclass(frozen=True)
@@ -90,9 +102,9 @@ def body_point_from_site(chain: KinematicChain, p_world_site, R_world_site, p_bo
     p_world_site = point_cloud("p_world_site", p_world_site)
     R_world_site = np.asarray(R_world_site, dtype=float)
     if R_world_site.shape != (p_world_site.shape[0], 3, 3):
-        raise ValueError(f"R_world_site must have shape ({p_world_site.shape[0]}, 3, 3), got {R_world_site.shape}")
+        raise InputValueError(f"R_world_site must have shape ({p_world_site.shape[0]}, 3, 3), got {R_world_site.shape}")
     if not np.all(np.isfinite(R_world_site)):
-        raise ValueError("R_world_site must be finite; it contains NaN or inf")
+        raise InputValueError("R_world_site must be finite; it contains NaN or inf")
     p_body_point = finite_vector("p_body_point", p_body_point, 3)
     p_site_point = chain.R_body_site.T @ (p_body_point - chain.p_body_site)
     return p_world_site + R_world_site @ p_site_point
@@ -106,7 +118,7 @@ def body_origin_chain(chain: KinematicChain) -> KinematicChain:
     centre). The result names no real site, so :func:`armbook.fk.fk_mujoco` does not apply.
     """
     if not isinstance(chain, KinematicChain):
-        raise TypeError(f"chain must be a KinematicChain, got {type(chain).__name__}")
+        raise InputTypeError(f"chain must be a KinematicChain, got {type(chain).__name__}")
     return dataclasses.replace(chain, site=f"origin of body {chain.links[-1].body}",
                                p_body_site=np.zeros(3), R_body_site=np.eye(3))
 
@@ -119,11 +131,11 @@ def angle_to_radial_deg(p_world, d_world, centre) -> np.ndarray:
     p_world = point_cloud("p_world", p_world)
     d_world = point_cloud("d_world", d_world)
     if d_world.shape != p_world.shape:
-        raise ValueError(f"d_world must have the shape of p_world {p_world.shape}, got {d_world.shape}")
+        raise InputValueError(f"d_world must have the shape of p_world {p_world.shape}, got {d_world.shape}")
     radial = p_world - finite_vector("centre", centre, 3)
     norms = np.linalg.norm(radial, axis=1) * np.linalg.norm(d_world, axis=1)
     if np.any(norms == 0):
-        raise ValueError("a point sits exactly on the centre or a direction is zero: the angle is undefined")
+        raise InputValueError("a point sits exactly on the centre or a direction is zero: the angle is undefined")
     cos = np.einsum("ij,ij->i", radial, d_world) / norms
     return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
 
@@ -157,9 +169,9 @@ def collision_flags(model: mujoco.MjModel, data: mujoco.MjData, chain: Kinematic
     check_data(model, data)
     Q = float_array("Q", Q)
     if Q.ndim != 2 or Q.shape[1] != chain.n:
-        raise ValueError(f"Q must have shape (N, {chain.n}), got shape {Q.shape}")
+        raise InputValueError(f"Q must have shape (N, {chain.n}), got shape {Q.shape}")
     if not np.all(np.isfinite(Q)):
-        raise ValueError("Q must be finite; it contains NaN or inf")
+        raise InputValueError("Q must be finite; it contains NaN or inf")
     ignored = {body_id(model, name) for name in ignore_bodies}
     arm = ArmState(model, chain.site, [j.name for j in chain.joints], data)
     geom_body = model.geom_bodyid
@@ -177,3 +189,23 @@ def collision_flags(model: mujoco.MjModel, data: mujoco.MjData, chain: Kinematic
             else:
                 self_contact[k] = True
     return CollisionFlags(floor, self_contact)
+
+
+# --- two clouds, cell by cell -----------------------------------------------------------------
+
+
+def compare_map(limited: DensityGrid, unlimited: DensityGrid, min_count: int) -> np.ndarray:
+    """Per cell one of NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED: which of two clouds reach it.
+
+    LOST: at least ``min_count`` samples without limits and none with; UNSURE: some samples
+    without limits, fewer than ``min_count``, and none with (too few to tell).
+    """
+    if limited.counts.shape != unlimited.counts.shape:
+        raise InputValueError(f"the grids differ in shape: {limited.counts.shape} and {unlimited.counts.shape}")
+    a, b = limited.counts > 0, unlimited.counts > 0
+    out = np.full(limited.counts.shape, NEITHER)
+    out[a & b] = BOTH
+    out[~a & b] = UNSURE
+    out[~a & (unlimited.counts >= whole_number("min_count", min_count))] = LOST
+    out[a & ~b] = ONLY_LIMITED
+    return out

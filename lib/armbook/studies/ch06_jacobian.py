@@ -16,8 +16,10 @@ from collections.abc import Callable, Sequence
 import mujoco
 import numpy as np
 
+from armbook._checks import finite_vector, positive_number
+from armbook.errors import InputValueError, UnknownNameError
 from armbook.jacobian import numeric_jacobian
-from armbook.models import UnknownNameError, check_model, model_path
+from armbook.models import check_model, model_path
 
 #: Machine epsilon of float64 (the spacing of floats near 1): 2.2e-16.
 MACHINE_EPS = float(np.finfo(float).eps)
@@ -79,7 +81,7 @@ def optimal_step(method: str = "forward", u: float = MACHINE_EPS) -> float:
     central: error ≈ ε²/6 |f'''| + u|f|/ε, smallest at ε ~ ∛u ≈ 6e-6.
     """
     if method not in ("forward", "central"):
-        raise ValueError(f"method must be 'forward' or 'central', got {method!r}")
+        raise InputValueError(f"method must be 'forward' or 'central', got {method!r}")
     return math.sqrt(u) if method == "forward" else u ** (1.0 / 3.0)
 
 
@@ -88,7 +90,12 @@ def first_crossing(x, y, level: float) -> float:
 
     ``x`` must be increasing and positive, ``y`` positive.
     """
-    x, y = np.asarray(x, float), np.asarray(y, float)
+    x, y = finite_vector("x", x), finite_vector("y", y)
+    if x.shape != y.shape:
+        raise InputValueError(f"x and y must have the same length, got {x.size} and {y.size}")
+    if np.any(x <= 0) or np.any(np.diff(x) <= 0) or np.any(y <= 0):
+        raise InputValueError("x must be positive and increasing, and y positive (log-log axes)")
+    level = positive_number("level", level)
     above = np.flatnonzero(y >= level)
     if above.size == 0:
         return math.nan

@@ -17,9 +17,16 @@ import numpy as np
 
 from armbook._checks import finite_number, finite_vector
 from armbook.arm import ArmState
+from armbook.errors import InputValueError
 from armbook.jacobian import motion_plane, task_rows
 from armbook.joints import Joint, check_q, path_joints
-from armbook.singularity import PINV_RCOND, dls_step, pinv_step, sigma_min, singular_values
+from armbook.singularity import (
+    PINV_RCOND,
+    dls_step,
+    pinv_step,
+    sigma_min,
+    singular_values,
+)
 from armbook.so3 import wrap_angle
 
 #: The chapter's sweep on models/planar_3link.xml: q = (ε, -ε, ε/2), Δx along +Z, λ = 0.02.
@@ -73,7 +80,7 @@ def planar_jacobian(model: mujoco.MjModel, data: mujoco.MjData, q, site: str = "
     J_pos, _ = arm.site_jacobian()
     plane = motion_plane(model, data, arm.joints)
     if plane is None:
-        raise ValueError("this arm is not planar: its hinge axes are not all parallel to one world axis")
+        raise InputValueError("this arm is not planar: its hinge axes are not all parallel to one world axis")
     return task_rows(J_pos, plane), plane
 
 
@@ -150,7 +157,7 @@ class ArmPlaneGeometry:
         """
         s = -(self.shoulder_offset + self.upper_length * math.sin(j2 + self.upper_angle)) / self.fore_length
         if abs(s) > 1:
-            raise ValueError(f"for J2 = {j2} rad the forearm cannot bring the wrist centre to the J1 axis")
+            raise InputValueError(f"for J2 = {j2} rad the forearm cannot bring the wrist centre to the J1 axis")
         b = math.asin(s) if branch == 0 else math.pi - math.asin(s)
         return wrap_angle(b - self.fore_angle - j2)
 
@@ -165,7 +172,7 @@ def arm_plane_geometry(model: mujoco.MjModel) -> ArmPlaneGeometry:
     fore = np.array(model.body("link4").pos, float)
     shoulder = np.array(model.body("link2").pos, float) + np.array(model.body("link1").pos, float)
     if abs(upper[1]) > 1e-12 or abs(fore[1]) > 1e-12 or abs(shoulder[1]) > 1e-12:
-        raise ValueError("arm6's shoulder, upper arm and forearm offsets must lie in the arm's XZ plane")
+        raise InputValueError("arm6's shoulder, upper arm and forearm offsets must lie in the arm's XZ plane")
     return ArmPlaneGeometry(float(np.hypot(upper[0], upper[2])), math.atan2(upper[0], upper[2]),
                             float(np.hypot(fore[0], fore[2])), math.atan2(fore[0], fore[2]), float(shoulder[0]))
 

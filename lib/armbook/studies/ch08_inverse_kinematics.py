@@ -10,6 +10,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from armbook._checks import positive_number, whole_number
+from armbook.errors import InputValueError
 from armbook.ik import IKSolver
 from armbook.ik_analytic import AnalyticIK, SphericalWristIK
 from armbook.ik_choice import STRATEGIES, select_solution
@@ -38,7 +40,7 @@ def compare_strategies(results: Sequence[AnalyticIK], Q_current, strategies: Seq
     """Apply each strategy to each (result, q_current) pair and summarise the joint motion it asks for."""
     Q_current = np.asarray(Q_current, dtype=float)
     if len(results) != len(Q_current):
-        raise ValueError(f"{len(results)} results but {len(Q_current)} current configurations")
+        raise InputValueError(f"{len(results)} results but {len(Q_current)} current configurations")
     picks = {s: [select_solution(r, q, s) for r, q in zip(results, Q_current)] for s in strategies}
     nearest = picks.get("nearest") or [select_solution(r, q, "nearest") for r, q in zip(results, Q_current)]
     stats = []
@@ -92,6 +94,8 @@ def landing_study(model: mujoco.MjModel, n: int = 200, seed: int = 0, *, site: s
     The iterative solve runs to 1e-8 (m and rad) so that its answer can be matched to an
     analytic solution to ``match_tol`` rad per joint (modulo 2π).
     """
+    match_tol = positive_number("match_tol", match_tol)
+    n = whole_number("n", n)
     analytic = SphericalWristIK(model, site)
     iterative = IKSolver(model, site)
     rng = np.random.default_rng(seed)

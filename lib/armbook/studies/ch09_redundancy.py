@@ -13,8 +13,15 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from armbook.errors import InputValueError
 from armbook.ik import IKResult, IKSolver
-from armbook.redundancy import CENTRE_GAIN, IK_DAMPING, limit_margin, naive_bias, projected_bias
+from armbook.redundancy import (
+    CENTRE_GAIN,
+    IK_DAMPING,
+    limit_margin,
+    naive_bias,
+    projected_bias,
+)
 
 VARIANTS = ("no bias", "naive", "projected")
 
@@ -65,7 +72,7 @@ def bias_study(model: mujoco.MjModel, targets, *, site: str = "end_effector", q0
     out = {}
     for name in variants:
         if name not in hooks:
-            raise ValueError(f"unknown variant {name!r}; choose from {', '.join(hooks)}")
+            raise InputValueError(f"unknown variant {name!r}; choose from {', '.join(hooks)}")
         runs = [solver.solve(p, q0=q_start, lam=lam, alpha=alpha, max_iter=max_iter, stall_iter=stall_iter,
                              step=hooks[name]) for p in targets]
         out[name] = VariantRuns(

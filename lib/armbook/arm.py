@@ -142,6 +142,12 @@ class ArmState:
         """(J_pos, J_rot) of ``site``, (3, n) each, one column per joint of the chain (m/rad, rad/rad)."""
         return jac_site_columns(self.model, self.data, self._site(site), self.dof_adr)
 
+    def twist_jacobian(self, site: str | None = None) -> np.ndarray:
+        """[J_pos; J_rot] of ``site`` as one (6, n) matrix: mj_jacSite writes both halves of one buffer."""
+        J = np.zeros((6, self.model.nv))
+        mujoco.mj_jacSite(self.model, self.data, J[:3], J[3:], self._site(site))
+        return J[:, self.dof_adr]
+
     def joint_anchors(self) -> np.ndarray:
         """World positions (n, 3) of the points the chain's joint axes pass through (m)."""
         return self.data.xanchor[self.joint_ids].copy()

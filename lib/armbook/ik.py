@@ -41,7 +41,7 @@ from armbook.errors import InputTypeError, InputValueError, JointRangeError
 from armbook.frames import check_transform
 from armbook.joints import check_q
 from armbook.models import check_model
-from armbook.singularity import _damping, _dls_step
+from armbook.singularity import _damping, dls_step_fast
 from armbook.so3 import check_rotation, so3_log
 from armbook.workspace import ReachBound, reach_bound
 
@@ -138,6 +138,8 @@ class IKSolver:
         self.lower, self.upper, self.limited = self.arm.lower, self.arm.upper, self.arm.limited
         #: Hinges whose range spans at least a full turn: at a limit they wrap by 2π instead of stopping.
         self.wraps = np.array([j.kind == "hinge" and j.limited and j.upper - j.lower >= 2 * math.pi for j in self.joints])
+        self._can_hold = self.limited & ~self.wraps
+        self._all_limited = bool(self.limited.all())
 
     @property
     def reach(self) -> ReachBound:
@@ -166,7 +168,7 @@ class IKSolver:
         for k in range(max_iter + 1):
             arm.update_unchecked(q)
             e, err_pos, err_rot = self._error(arm, p_target, R_target)        # 1. the error
-            score = float(np.linalg.norm(e))
+            score = math.sqrt(e @ e)
             progress.record(k, q, err_pos, err_rot, score)
             if err_pos < tol and (err_rot is None or err_rot < tol_rot):
                 reason = "converged"
@@ -176,7 +178,7 @@ class IKSolver:
                 break
             if k == max_iter:
                 break
-            J = np.vstack(arm.site_jacobian()) if R_target is not None else arm.site_jacobian()[0]
+            J = arm.twist_jacobian() if R_target is not None else arm.site_jacobian()[0]
             dq = alpha * self._step(J, e, q, lam, step)                       # 2. the step
             q = self._advance(q, _shorten(dq, max_step))                      # 3. advance, within the limits
         if reason != "converged":
@@ -195,7 +197,7 @@ class IKSolver:
     def _error(arm: ArmState, p_target: np.ndarray, R_target: np.ndarray | None):
         """(e, |e_pos|, |e_rot| or None): e = p_target - p(q), stacked with log(R_target R(q)ᵀ) in pose mode."""
         e = p_target - arm.data.site_xpos[arm.site_id]
-        err_pos = float(np.linalg.norm(e))
+        err_pos = math.sqrt(e @ e)
         if R_target is None:
             return e, err_pos, None
         e_rot = so3_log(R_target @ arm.data.site_xmat[arm.site_id].reshape(3, 3).T, checked=False)
@@ -209,11 +211,13 @@ class IKSolver:
         assumed it moved. So its column of J is zeroed and the step is solved again, which
         hands its share to the joints that can still move ("clamping").
         """
-        solve = (lambda J_: _dls_step(J_, e, lam)) if step is None else (lambda J_: np.asarray(step(J_, e, q.copy()), dtype=float))
+        solve = (lambda J_: dls_step_fast(J_, e, lam)) if step is None else (lambda J_: np.asarray(step(J_, e, q.copy()), dtype=float))
         dq = solve(J)
         for _ in range(2):
             if dq.shape != q.shape or not np.all(np.isfinite(dq)):
                 raise InputValueError(f"the step must be a finite vector of {q.size} joint changes, got {dq!r}")
+            if not (self._can_hold & ((q <= self.lower) | (q >= self.upper))).any():
+                break  # no joint on a limit: nothing to hold (the usual case, checked in one step)
             held = self.limited & (((q <= self.lower) & (dq < 0)) | ((q >= self.upper) & (dq > 0))) & ~self.wraps
             if not held.any():
                 break
@@ -234,6 +238,8 @@ class IKSolver:
         over, under = self.wraps & (q > self.upper), self.wraps & (q < self.lower)
         q[over] -= 2 * math.pi
         q[under] += 2 * math.pi
+        if self._all_limited:
+            return np.clip(q, self.lower, self.upper)
         return np.where(self.limited, np.clip(q, self.lower, self.upper), q)
 
     # --- inputs and messages ----------------------------------------------------------------

@@ -39,7 +39,7 @@ import numpy as np
 from armbook._checks import finite_matrix, finite_number, finite_vector, float_array, positive_number
 from armbook.errors import InputTypeError, InputValueError
 from armbook.ik import Step
-from armbook.singularity import check_rcond, dls_step, _dls_step
+from armbook.singularity import check_rcond, dls_step, dls_step_fast
 
 #: The chapter's IK_CENTER_BIAS: the gain k of the centring bias b = k (q_c - q).
 CENTRE_GAIN = 0.05
@@ -212,7 +212,7 @@ def naive_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_DAMPI
     scale = 1.0 if alpha is None else 1.0 / positive_number("alpha", alpha)
 
     def step(J, e, q):  # called by the solver with its own valid arrays: checked once above, not per call
-        return _dls_step(J, e, lam) + scale * _centring_bias(q, lower, upper, gain, normalise)
+        return dls_step_fast(J, e, lam) + scale * _centring_bias(q, lower, upper, gain, normalise)
 
     step.__name__ = "naive_bias"
     return step
@@ -231,7 +231,7 @@ def projected_bias(lower, upper, *, gain: float = CENTRE_GAIN, lam: float = IK_D
 
     def step(J, e, q):  # called by the solver with its own valid arrays: checked once above, not per call
         b = _centring_bias(q, lower, upper, gain, normalise)
-        return _dls_step(J, e, lam) + _projector(J, rcond) @ b
+        return dls_step_fast(J, e, lam) + _projector(J, rcond) @ b
 
     step.__name__ = "projected_bias"
     return step

@@ -54,7 +54,8 @@ class Call:
 
 def calls() -> list[Call]:
     """The registry: built fresh each time (some calls change their models)."""
-    from armbook import (anatomy, dh, fk, frames, ik, ik_analytic, ik_choice, jacobian, joints, models, planar,
+    from armbook import (anatomy, dh, fk, frames, ik, ik_analytic, ik_analytic_batch, ik_choice, jacobian, joints, models,
+                         planar,
                          redundancy, self_motion, singularity, so3, troubleshooting, workspace, workspace6)
     from armbook.arm import ArmState
     from armbook.base import MovableBase, root_body
@@ -200,6 +201,7 @@ def calls() -> list[Call]:
              ("p_j1_wc", "q1_hint")),
         Call("ik_analytic.SphericalWristIK.wrist_solutions", ik6.wrist_solutions, (R, 0.0), ("M", "q4_hint")),
         Call("ik_analytic.analytic_ik", ik_analytic.analytic_ik, (arm6, T), ("model", "T_world_tcp")),
+        Call("ik_analytic_batch.solve_batch", ik_analytic_batch.solve_batch, (ik6, T[None]), ("ik", "T_world_tcp")),
         Call("joint_space.JointSpace.within", ik6.space.within, (q6,), ("q",)),
         Call("joint_space.JointSpace.into_range", ik6.space.into_range, (q6,), ("q",)),
         Call("joint_space.JointSpace.nearest_alias", ik6.space.nearest_alias, (q6, q6), ("q", "q_ref")),

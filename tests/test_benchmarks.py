@@ -19,3 +19,9 @@ def test_fk_batch_benchmark_runs(repo):
     assert "ratio loop / batched" in out
     worst = float(out.split("worst difference ")[1].split(" m")[0])
     assert worst < 1e-12
+
+
+def test_batched_analytic_benchmark_runs(repo):
+    out = subprocess.run([sys.executable, str(repo / "benchmarks" / "ik_analytic_batch.py"), "--n", "20"],
+                         check=True, capture_output=True, text=True, timeout=300).stdout
+    assert "20 of 20 with an in-limit solution" in out and "ratio to the batch" in out

@@ -1,0 +1,76 @@
+"""The batched closed-form IK against the readable single solve: the same solutions, in the same
+order, with the same flags, also for the degenerate poses it hands back to the single solve."""
+
+import math
+
+import numpy as np
+import pytest
+
+from armbook.errors import InputTypeError, InputValueError
+from armbook.ik_analytic import SphericalWristIK
+from armbook.ik_analytic_batch import solve_batch
+from armbook.models import load_model
+from armbook.studies.ch07_singularities import arm_plane_geometry
+
+MODEL = load_model("arm6")
+IK = SphericalWristIK(MODEL)
+CHAIN = IK.chain
+
+
+def poses(Q) -> np.ndarray:
+    p, R = CHAIN.fk_batch(np.asarray(Q), check_limits=False, with_rotation=True)
+    T = np.zeros((len(p), 4, 4))
+    T[:, :3, :3], T[:, :3, 3], T[:, 3, 3] = R, p, 1.0
+    return T
+
+
+def assert_same(T: np.ndarray) -> None:
+    batch = solve_batch(IK, T)
+    for k, T_k in enumerate(T):
+        single = IK.solve(T_k).solutions
+        assert batch.exists[k].sum() == len(single), k
+        for j, s in enumerate(single):
+            np.testing.assert_allclose(batch.Q[k, j], s.q, atol=1e-12)
+            assert batch.branch[k, j] == s.branch and batch.within_limits[k, j] == s.within_limits
+            assert batch.fk_error[k, j] == pytest.approx(s.fk_error, abs=1e-14)
+        assert not batch.exists[k, len(single):].any() and np.isnan(batch.Q[k, len(single):]).all()
+
+
+def test_ordinary_poses_give_the_single_solves_answers():
+    rng = np.random.default_rng(11)
+    assert_same(poses(CHAIN.sample_q(400, rng)))
+    assert_same(poses(rng.uniform(-math.pi, math.pi, (200, 6))))  # beyond the limits too
+
+
+def test_every_batched_solution_is_verified_by_fk():
+    batch = solve_batch(IK, poses(CHAIN.sample_q(300, np.random.default_rng(12))))
+    assert np.nanmax(batch.fk_error) < 1e-12
+    assert (batch.n_valid >= 1).all()  # FK of an in-limit q: that q is an in-limit answer
+
+
+def test_degenerate_poses_are_solved_by_the_single_solve():
+    geometry = arm_plane_geometry(MODEL)
+    Q = CHAIN.sample_q(6, np.random.default_rng(13))
+    Q[0, 4] = 0.0  # J5 = 0: wrist singularity
+    Q[1, 2] = geometry.j3_on_j1_axis(Q[1, 1])  # wrist centre on the J1 axis: shoulder singularity
+    Q[2, 2] = geometry.j3_outstretched  # upper arm and forearm in line: elbow boundary
+    T = poses(Q)
+    T[5, :3, 3] += 2.0  # out of reach: no solution at all
+    batch = solve_batch(IK, T)
+    assert batch.degenerate[:3].all() and not batch.degenerate[3:].any()
+    assert batch.exists[5].sum() == 0
+    assert_same(T)
+
+
+def test_bad_input_is_refused():
+    with pytest.raises(InputValueError, match=r"\(N, 4, 4\)"):
+        solve_batch(IK, np.eye(4))
+    T = poses(CHAIN.sample_q(3, np.random.default_rng(14)))
+    T[1, :3, :3] *= 2.0
+    with pytest.raises(InputValueError, match=r"T_world_tcp\[1\]"):
+        solve_batch(IK, T)
+    T[1, :3, :3] = np.nan
+    with pytest.raises(InputValueError, match="finite"):
+        solve_batch(IK, T)
+    with pytest.raises(InputTypeError, match="ik"):
+        solve_batch(MODEL, poses(CHAIN.sample_q(2, np.random.default_rng(15))))

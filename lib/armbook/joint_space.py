@@ -57,10 +57,16 @@ class JointSpace:
         ``q`` may be one vector (n,) or a stack (N, n).
         """
         v = wrap_angle(self._angles("q", q))  # (n,) or (N, n)
-        cands = v[..., None] + 2 * np.pi * np.array([0.0, 1.0, -1.0, 2.0, -2.0])
-        ok = (cands >= self.lower[:, None] - LIMIT_SLACK) & (cands <= self.upper[:, None] + LIMIT_SLACK)
-        chosen = np.take_along_axis(cands, np.argmax(ok, axis=-1)[..., None], axis=-1)[..., 0]
-        return np.where(ok.any(axis=-1), np.clip(chosen, self.lower, self.upper), v)
+        inside = (v >= self.lower - LIMIT_SLACK) & (v <= self.upper + LIMIT_SLACK)
+        out = np.where(inside, np.clip(v, self.lower, self.upper), v)  # the usual case: v itself fits
+        if inside.all():
+            return out
+        lower, upper = np.broadcast_to(self.lower, v.shape)[~inside], np.broadcast_to(self.upper, v.shape)[~inside]
+        cands = v[~inside][:, None] + 2 * np.pi * np.array([1.0, -1.0, 2.0, -2.0])  # the other aliases, in order
+        ok = (cands >= lower[:, None] - LIMIT_SLACK) & (cands <= upper[:, None] + LIMIT_SLACK)
+        chosen = cands[np.arange(cands.shape[0]), np.argmax(ok, axis=1)]
+        out[~inside] = np.where(ok.any(axis=1), np.clip(chosen, lower, upper), v[~inside])
+        return out
 
     def nearest_alias(self, q, q_ref) -> np.ndarray:
         """The same joint angles, each moved by a multiple of 2π to lie as close as possible to

@@ -74,3 +74,24 @@ def test_bad_input_is_refused():
         solve_batch(IK, T)
     with pytest.raises(InputTypeError, match="ik"):
         solve_batch(MODEL, poses(CHAIN.sample_q(2, np.random.default_rng(15))))
+
+
+def test_into_range_takes_the_same_alias_as_the_full_search():
+    from armbook.joint_space import LIMIT_SLACK
+    from armbook.so3 import wrap_angle
+
+    space = IK.space
+
+    def full_search(q):  # every alias in the order 0, +2π, -2π, +4π, -4π; the first that fits
+        v = wrap_angle(q)
+        cands = v[..., None] + 2 * np.pi * np.array([0.0, 1.0, -1.0, 2.0, -2.0])
+        ok = (cands >= space.lower[:, None] - LIMIT_SLACK) & (cands <= space.upper[:, None] + LIMIT_SLACK)
+        chosen = np.take_along_axis(cands, np.argmax(ok, axis=-1)[..., None], axis=-1)[..., 0]
+        return np.where(ok.any(axis=-1), np.clip(chosen, space.lower, space.upper), v)
+
+    rng = np.random.default_rng(16)
+    for scale in (1.0, 3.0, 8.0):
+        Q = rng.uniform(-scale * np.pi, scale * np.pi, (2000, 6))
+        Q[::7] = np.where(rng.random((len(Q[::7]), 6)) < 0.5, space.upper + 1e-13, space.lower - 1e-13)
+        np.testing.assert_array_equal(space.into_range(Q), full_search(Q))
+        np.testing.assert_array_equal(space.into_range(Q[3]), full_search(Q[3]))

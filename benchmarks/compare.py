@@ -90,6 +90,8 @@ def main(argv: list[str] | None = None) -> int:
     solvers, settings = ik_bench.build_solvers(model, chain, np.zeros(chain.n))
     analytic = SphericalWristIK(model, ik_bench.SITE)
     reach, unreach = ik_bench.ik_benchmark(solvers, analytic, targets, judge, log)
+    log("IK, batched analytic")
+    batch = ik_bench.batched_analytic(analytic, targets.reachable, judge)
 
     log("profiles")
     profiles = ik_bench.profiles(args.profile, chain, analytic, solvers, targets) if args.profile else []
@@ -104,12 +106,12 @@ def main(argv: list[str] | None = None) -> int:
     command = "benchmarks/compare.py " + " ".join(argv if argv is not None else sys.argv[1:])
     run = report.Run(command.strip(), date, time.perf_counter() - started, load_before, os.getloadavg(),
                      fk_demos_book.machine(), targets, reach, unreach, settings, profiles, fk_rows, args.moves,
-                     slider_rows, book_rows, book_what)
+                     slider_rows, book_rows, book_what, batch)
     text = report.render(run)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)
     print(text)
-    print("\n".join(["", "goals:", *[f"  {v}" for v in report.goals(reach)[1]]]))
+    print("\n".join(["", "goals:", *[f"  {v}" for v in report.goals(run)[1]]]))
     log(f"wrote {args.out}")
     return 0
 

@@ -278,6 +278,31 @@ def judge_answers(answers: list[peers.Answer], seconds: list[float], targets: li
     return out
 
 
+@dataclass
+class BatchOutcome:
+    """One call of the batched analytic solver over all targets: time per target, and how many it solved
+    (an in-limit solution that MuJoCo's FK confirms, judged per target as for the single solve)."""
+
+    n: int
+    us_per_target: float
+    success: int
+
+
+def batched_analytic(analytic: SphericalWristIK, targets: list[np.ndarray], judge: Judge) -> BatchOutcome:
+    """Time ``ik_analytic_batch.solve_batch`` on every target in one call (after a warm-up), then judge it."""
+    from armbook.ik_analytic_batch import solve_batch
+
+    T = np.array(targets)
+    solve_batch(analytic, T[:10])
+    started = time.perf_counter()
+    batch = solve_batch(analytic, T)
+    seconds = time.perf_counter() - started
+    success = sum(any(batch.exists[k, j] and judge.reaches(batch.Q[k, j], T_k, "pose") and
+                      judge.within_limits(batch.Q[k, j]) for j in range(batch.Q.shape[1]))
+                  for k, T_k in enumerate(T))
+    return BatchOutcome(len(T), 1e6 * seconds / len(T), success)
+
+
 def judge_analytic(results: list, seconds: list[float], targets: list[np.ndarray], judge: Judge) -> Outcome:
     """Analytic solver (time per call of solve, which returns all solutions): success = at least
     one within-limit solution that MuJoCo's FK confirms; it claims success when it lists a

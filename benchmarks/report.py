@@ -12,7 +12,7 @@ import numpy as np
 
 import peers
 from fk_demos_book import NO_DEMO, FKRow, SliderRow
-from ik_bench import BLOCK, IK_ROWS, LIMIT_SLACK, MAX_ITER, SITE, TOL, TOL_ROT, Outcome, Profile, Targets
+from ik_bench import BLOCK, IK_ROWS, LIMIT_SLACK, MAX_ITER, SITE, TOL, TOL_ROT, BatchOutcome, Outcome, Profile, Targets
 
 #: The peers every success goal compares against, and the ones the speed goal names.
 PEERS = tuple(peers.PEERS)
@@ -41,6 +41,7 @@ class Run:
     slider_rows: list[SliderRow]
     book_rows: list[tuple[str, float, str]]
     book_what: str
+    batch: BatchOutcome | None = None
 
 
 def fmt_pct(k: int, n: int) -> str:
@@ -136,11 +137,44 @@ def goal_rows(reach: dict) -> list[tuple[str, str, bool | None]]:
     return rows
 
 
-def goals(reach: dict) -> tuple[list[str], list[str]]:
+#: Goal 4 (kernel side: the slider's observers, kinematics, render and encode) and goal 5.
+SLIDER_MS, BOOK_SECONDS = 15.0, 60.0
+
+
+def more_goal_rows(run: Run) -> list[tuple[str, str, bool | None]]:
+    """Goals 2 to 5: batched iterative IK, batched analytic IK, slider updates, the book's execution time."""
+    iterative = {p: run.reach[(p, "pose")] for p in PEERS if isinstance(run.reach.get((p, "pose")), Outcome)}
+    rows = [("batched iterative IK: per target for N = 1,000 at least 10x faster than the fastest peer's single solve",
+             "not built yet: armbook has no batched iterative solver", False)]
+    goal = f"batched analytic IK: per pose at least {ANALYTIC_FACTOR}x faster than the fastest iterative peer"
+    if run.batch is not None and iterative:
+        fastest = min(iterative, key=lambda p: iterative[p].ms()[0])
+        f_us = 1e3 * iterative[fastest].ms()[0]
+        ratio = f_us / run.batch.us_per_target
+        rows.append((goal, f"{run.batch.us_per_target:.1f} µs per pose ({run.batch.n:,} poses in one call, "
+                           f"{fmt_pct(run.batch.success, run.batch.n)} solved) vs {fastest} {f_us:.0f} µs: {ratio:.1f}x",
+                     ratio >= ANALYTIC_FACTOR and run.batch.success == run.batch.n))
+    else:
+        rows.append((goal, "not run" if run.batch is None else "no iterative peer ran in pose mode", None))
+    timed = [r for r in run.slider_rows if not r.note]
+    if timed:
+        worst = max(timed, key=lambda r: r.median)
+        fast = sum(r.median <= SLIDER_MS for r in timed)
+        rows.append((f"every slider update at most {SLIDER_MS:g} ms median (kernel side)",
+                     f"{fast} of {len(timed)} demos; the slowest, {worst.chapter}, {worst.median:.1f} ms",
+                     fast == len(timed)))
+    whole = bool(run.book_rows) and run.book_what == "every notebook"
+    total = sum(s for _, s, _ in run.book_rows)
+    rows.append((f"the whole book executes in at most {BOOK_SECONDS:g} s", f"{total:.1f} s ({run.book_what})"
+                 if run.book_rows else run.book_what, (total <= BOOK_SECONDS) if whole else None))
+    return rows
+
+
+def goals(run: Run) -> tuple[list[str], list[str]]:
     """The goals as a markdown table, and as one-line verdicts for the terminal."""
     mark = {True: "yes", False: "**no**", None: "—"}
     word = {True: "met", False: "NOT met", None: "not measured"}
-    rows = goal_rows(reach)
+    rows = goal_rows(run.reach) + more_goal_rows(run)
     lines = ["| goal | measured | met? |", "|---|---|---|"]
     lines += [f"| {goal} | {measured} | {mark[met]} |" for goal, measured, met in rows]
     return lines, [f"{goal.strip('*')}: {measured} -> {word[met]}" for goal, measured, met in rows]
@@ -217,10 +251,12 @@ def render(run: Run) -> str:
          "## Goals, measured", "",
          f"The goals: armbook's iterative IK faster per solve than {' and '.join(SPEED_PEERS)} at a success rate at "
          f"least as high as every peer's ({', '.join(PEERS)}), in each mode; the analytic solver at least "
-         f"{ANALYTIC_FACTOR}x faster than the fastest iterative peer. Each row compares numbers from the "
-         "reachable-targets table below (success: FK + limits; time: median ms per solve); \"met?\" is computed from "
-         "them, \"—\" where a solver it needs did not run.", "",
-         *goals(run.reach)[0], "",
+         f"{ANALYTIC_FACTOR}x faster than the fastest iterative peer; batched iterative IK 10x faster per target than "
+         f"the fastest peer's single solve; batched analytic IK {ANALYTIC_FACTOR}x faster per pose than the fastest "
+         f"iterative peer; every slider update at most {SLIDER_MS:g} ms; the book in at most {BOOK_SECONDS:g} s. Each "
+         "row compares numbers from the tables below (success: FK + limits; time: median ms per solve); \"met?\" is "
+         "computed from them, \"—\" where something it needs did not run.", "",
+         *goals(run)[0], "",
          "## Inverse kinematics", "",
          f"One model, `models/arm6.xml` (site `{SITE}`, the six arm joints j1..j6; the gripper slides and the block "
          f"stay put). Every solver starts every solve from the same q0 = 0 (the model's qpos0, the home pose), gets "

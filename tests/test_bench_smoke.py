@@ -150,8 +150,22 @@ def test_goals_are_measured_and_their_verdicts_follow_from_the_numbers(report):
     ratio = re.search(r": (\d+(?:\.\d+)?)x \(", analytic[0][1])
     if ratio and float(ratio[1]) != 100.0:
         assert verdict_of[analytic[0][2]] == (float(ratio[1]) >= 100), analytic
+    batched = rows(goals, "batched analytic IK: per pose at least 100x faster than the fastest iterative peer")
+    assert len(batched) == 1, goals
+    ratio = re.search(r": (\d+(?:\.\d+)?)x$", batched[0][1])
+    solved_all = re.search(r"100\.0 % \((\d+)/\1\) solved", batched[0][1])
+    if ratio and float(ratio[1]) != 100.0:
+        assert verdict_of[batched[0][2]] == (float(ratio[1]) >= 100 and bool(solved_all)), batched
+    sliders = rows(goals, "every slider update at most 15 ms median (kernel side)")
+    assert len(sliders) == 1, goals
+    counts = re.match(r"(\d+) of (\d+) demos", sliders[0][1])
+    assert counts and verdict_of[sliders[0][2]] == (counts[1] == counts[2]), sliders
+    book = rows(goals, "the whole book executes in at most 60 s")
+    assert len(book) == 1 and (verdict_of[book[0][2]] is None) == ("every notebook" not in book[0][1]), book
+    assert rows(goals, "batched iterative IK: per target for N = 1,000 at least 10x faster than the fastest peer's "
+                       "single solve")[0][2] == "**no**"  # not built yet
     verdicts = re.findall(r"\| (yes|\*\*no\*\*|—) \|$", goals, flags=re.M)
-    assert len(verdicts) == 13, goals
+    assert len(verdicts) == 17, goals
 
 
 def test_the_report_measures_and_does_not_narrate(report):

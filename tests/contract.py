@@ -132,8 +132,6 @@ def calls() -> list[Call]:
         Call("joints.joint_by_id", joints.joint_by_id, (arm6, 1), ("model", "i")),
         Call("joints.check_q", joints.check_q, (list(chain.joints), q6), ("joints", "q")),
         Call("joints.set_q", joints.set_q, (arm6, data6, list(chain.joints), q6), ("model", "data", "joints", "q")),
-        Call("joints.set_hinges_deg", joints.set_hinges_deg, (arm6, data6, list(chain.joints), {"j1": 10.0}),
-             ("model", "data", "joints", "q_deg")),
         Call("joints.get_q", joints.get_q, (data6, list(chain.joints)), ("data", "joints")),
         # arm
         Call("arm.ArmState", ArmState, (arm6, "end_effector"), ("model", "site"), accepts={"site": ("None",)}),

@@ -72,18 +72,6 @@ def test_unlimited_hinge_has_no_range_error():
     assert q[0] == 10.0 and clipped == []
 
 
-def test_set_hinges_deg_by_name(arm):
-    from armbook.joints import set_hinges_deg
-    model, data = arm
-    joints = scalar_joints(model)
-    set_hinges_deg(model, data, joints, {"j2": 30.0})
-    np.testing.assert_allclose(get_q(data, joints), [0.0, math.radians(30.0), 0.0])
-    with pytest.raises(ValueError, match="j9"):
-        set_hinges_deg(model, data, joints, {"j9": 1.0})
-    with pytest.raises(JointRangeError, match="j2"):
-        set_hinges_deg(model, data, joints, {"j2": 120.0})
-
-
 def test_a_joint_named_twice_is_refused():
     """Two values for one joint once gave a false IK success (the tool 6.6 cm off the target)."""
     from armbook.ik import IKSolver

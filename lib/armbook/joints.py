@@ -1,9 +1,10 @@
 """Joints as the book uses them: what each one is, its range, and setting q safely.
 
 A hinge's variable is an angle in radians (the sliders show degrees), a slide's is a
-distance in metres. ``set_q`` is the one place where a joint vector enters MuJoCo: it
-checks the length, rejects NaN, and either rejects values outside a joint's range or, only
-when the caller asks for it, clips them and says which joints were clipped.
+distance in metres. :func:`check_q` checks a joint vector: its length, NaN, and values
+outside a joint's range, which it refuses or, only when the caller asks for it, clips and
+names. :class:`armbook.arm.ArmState` is where the library writes a checked q into MuJoCo;
+:func:`set_q` does the same for a notebook's own ``MjData``.
 """
 
 from __future__ import annotations
@@ -187,21 +188,6 @@ def set_q(model: mujoco.MjModel, data: mujoco.MjData, joints: list[Joint], q, *,
     for j, v in zip(joints, q):
         data.qpos[j.qpos_adr] = v
     return clipped
-
-
-def set_hinges_deg(model: mujoco.MjModel, data: mujoco.MjData, joints: list[Joint], q_deg: dict[str, float]) -> None:
-    """Set ``joints`` from a {name: angle in degrees} dict (joints it omits: 0), checked by :func:`set_q`.
-
-    A name that is not one of ``joints`` is an error, so a typo cannot silently leave a joint at 0.
-    """
-    joints = check_joints(joints)
-    if not isinstance(q_deg, dict) or not all(isinstance(k, str) for k in q_deg):
-        raise InputTypeError(f"q_deg must be a dict {{joint name: angle in degrees}}, got {q_deg!r}")
-    known = [j.name for j in joints]
-    unknown = sorted(set(q_deg) - set(known))
-    if unknown:
-        raise InputValueError(f"unknown joint name(s) {unknown}; the joints are {', '.join(known)}")
-    set_q(model, data, joints, [math.radians(q_deg.get(j.name, 0.0)) for j in joints])
 
 
 def get_q(data: mujoco.MjData, joints: list[Joint]) -> np.ndarray:

@@ -107,7 +107,7 @@ class _Progress:
     ref_score: float = math.inf
     ref_iter: int = 0
 
-    def record(self, k: int, q: np.ndarray, err_pos: float, err_rot: float | None, score: float) -> None:
+    def record(self, q: np.ndarray, err_pos: float, err_rot: float | None, score: float) -> None:
         self.history.append(err_pos)
         if err_rot is not None:
             self.history_rot.append(err_rot)
@@ -169,7 +169,7 @@ class IKSolver:
             arm.update_unchecked(q)
             e, err_pos, err_rot = self._error(arm, p_target, R_target)        # 1. the error
             score = math.sqrt(e @ e)
-            progress.record(k, q, err_pos, err_rot, score)
+            progress.record(q, err_pos, err_rot, score)
             if err_pos < tol and (err_rot is None or err_rot < tol_rot):
                 reason = "converged"
                 break

@@ -1,15 +1,25 @@
-"""Checked exercises, one module per chapter in reading order: each checker says what is wrong.
+"""Checked exercises and write-it-yourself checks, one module per chapter in reading order.
 
-Every checker recomputes the answer with the book's own helpers, so a wrong answer gets the
-number it should have matched and the likely mistake, not just "wrong". The exercises are
-numbered in reading order: 1 (chapter 3, the 2-link tip by hand), 2 (chapter 4, which points
-a 2-link arm reaches), 3 (chapter 6, a numeric Jacobian), 4 (chapter 7, pinv and DLS near a
-singularity).
+Exercises are numbered by chapter (Exercise 4.1 is the first exercise of chapter 4); the four
+exercises of the source chapter keep its wording and say which of its exercises they are. Every
+checker recomputes the answer with the book's own helpers, so a wrong answer gets the number it
+should have matched and the likely mistake, not just "wrong".
+
+A *write-it-yourself* cell holds an algorithm as a reader would write it; :func:`compare_with`
+runs it next to the library's version on many inputs and says whether they agree to 1e-12, or
+where they first differ.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+
+import numpy as np
+
+from armbook._checks import callable_, positive_number, whole_number
+from armbook.errors import InputValueError
 
 
 @dataclass
@@ -25,3 +35,78 @@ class Feedback:
 
     def _repr_pretty_(self, printer, cycle) -> None:
         printer.text(str(self))
+
+    def __bool__(self) -> bool:
+        return self.all_correct
+
+
+def _as_array(value) -> np.ndarray | None:
+    """``value`` as a float array, or None when it is not numeric (a string, None, an object)."""
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    return array
+
+
+def compare_with(mine: Callable, reference: Callable, cases: Sequence[tuple], what: str,
+                 describe: Callable[[tuple], str] = repr, tol: float = 1e-12,
+                 shown: int = 3) -> Feedback:
+    """Run ``mine(*args)`` and ``reference(*args)`` for every ``args`` in ``cases`` and compare.
+
+    They agree on a case when the results have the same shape and differ by at most ``tol`` in
+    every entry (absolute). ``what`` names the quantity ("the tip position (m)"); ``describe``
+    turns a case into words for the report. The feedback states the number of cases and the
+    largest difference, or, for the first ``shown`` cases that disagree, both results and the
+    entry where they differ most. An exception in ``mine`` is reported as such, with its case.
+    """
+    callable_("mine", mine)
+    callable_("reference", reference)
+    tol = positive_number("tol", tol)
+    shown = whole_number("shown", shown)
+    cases = list(cases)
+    if not cases:
+        raise InputValueError("cases must hold at least one case")
+    worst, bad = 0.0, []
+    for args in cases:
+        expected = np.asarray(reference(*args), dtype=float)
+        try:
+            got = mine(*args)
+        except Exception as error:  # noqa: BLE001 (the reader's code: any error is reported, not raised)
+            bad.append(f"  WRONG: for {describe(args)} your function raised {type(error).__name__}: {error}")
+            continue
+        got_array = _as_array(got)
+        if got_array is None:
+            bad.append(f"  WRONG: for {describe(args)} your function returned {type(got).__name__} {got!r:.60}, "
+                       f"not numbers")
+            continue
+        if got_array.shape != expected.shape:
+            bad.append(f"  WRONG: for {describe(args)} your result has shape {got_array.shape}; "
+                       f"{what} has shape {expected.shape}")
+            continue
+        if not np.all(np.isfinite(got_array)):
+            bad.append(f"  WRONG: for {describe(args)} your result holds NaN or inf: {np.array2string(got_array, precision=4)}")
+            continue
+        diff = np.abs(got_array - expected)
+        largest = float(diff.max()) if diff.size else 0.0
+        worst = max(worst, largest)
+        if largest > tol:
+            at = np.unravel_index(int(diff.argmax()), diff.shape) if diff.ndim else ()
+            where = f" (largest at index {tuple(int(i) for i in at)})" if at else ""
+            bad.append(f"  WRONG: for {describe(args)} yours differs by {largest:.3g}{where}:\n"
+                       f"    yours:   {np.array2string(got_array, precision=6, suppress_small=True)}\n"
+                       f"    library: {np.array2string(expected, precision=6, suppress_small=True)}")
+    if not bad:
+        return Feedback([f"  right: {what} agrees with the library on all {len(cases)} cases; "
+                         f"largest difference {worst:.1e} (allowed {tol:g})."], True)
+    lines = bad[:shown]
+    if len(bad) > shown:
+        lines.append(f"  ... and {len(bad) - shown} more of the {len(cases)} cases differ.")
+    else:
+        lines.append(f"  {len(bad)} of the {len(cases)} cases differ.")
+    return Feedback(lines, False)
+
+
+def is_close(given: float, truth: float, rtol: float) -> bool:
+    """Whether ``given`` is within the relative tolerance ``rtol`` of ``truth`` (both finite)."""
+    return math.isfinite(given) and abs(given - truth) <= rtol * abs(truth)

@@ -20,18 +20,16 @@
 #
 # 1. write one pose (位姿) as position + quaternion, as a rotation matrix with a position, and
 #    as a 4x4 homogeneous transform, and convert between them without losing anything;
-# 2. name the frames of an arm (world, base, joint frames, tool frame) and read each one from
-#    MuJoCo;
+# 2. name the frames of an arm (world, base, joint frames, tool frame), read each one from
+#    MuJoCo, and say which tool axis is the approach direction;
 # 3. keep apart the three "positions" beginners mix up: joint angles, the TCP position and a
 #    target position;
 # 4. move a point between frames with $p_B = T_{world,B}^{-1}\, T_{world,A}\, p_A$, also when the
 #    robot's base is not at the world origin, and show what it costs to forget the base.
 #
-# A rigid body in space has six numbers' worth of freedom: three say **where** it is (the
-# position $x, y, z$ in metres) and three say **how it is turned** (the orientation). Position
-# plus orientation is its **pose**. Every question this book asks of a robot arm, "where is the
-# gripper?", "where must it go?", is a question about poses, and about which frame the numbers
-# are written in.
+# Three numbers say **where** a rigid body is (the position, m) and three say **how it is
+# turned** (the orientation); together they are its **pose**. "Where is the gripper?" and
+# "where must it go?" are questions about poses, and about the frame the numbers are written in.
 
 # %%
 import numpy as np
@@ -43,17 +41,19 @@ from armbook.base import MovableBase, load_with_sites
 from armbook.frames import (body_pose, change_frame, format_matrix, format_vector, invert_transform,
                             joint_frames, make_transform, site_pose, transform_point, xyz_yaw_transform)
 from armbook.models import load, site_id
-from armbook.so3 import mat_to_axis_angle, mat_to_quat, normalize_quat, quat_to_mat, rot_axis, rot_y
+from armbook.so3 import mat_to_axis_angle, mat_to_quat, normalize_quat, quat_to_mat, rot_axis, rot_x, rot_y
 from armbook.studies.ch02_pose_and_frames import HOVER_KEYFRAME, PICK_POS_BASE
+from armbook.exercises.ch02_pose_and_frames import EXERCISE_2_1, EXERCISE_2_2, check_exercise_2_1, check_exercise_2_2
 
 # %% [markdown]
 # ## One pose, written four ways
 #
 # The source chapter writes a pose as a position and a quaternion (四元数):
 # `position = [0.3, 0.1, 0.5]`, `orientation = [0.7071, 0, 0.7071, 0]`, in the order
-# $(w, x, y, z)$ that MuJoCo uses. A unit quaternion $(\cos\frac{\theta}{2},\, \sin\frac{\theta}{2}\,\hat a)$
-# is a turn by $\theta$ about the unit axis $\hat a$, so this one should be a quarter turn about $Y$.
-# First, though, the helpers refuse it:
+# $(w, x, y, z)$ that MuJoCo and armbook use. (Mind the order: ROS messages and scipy's
+# `Rotation.as_quat` put $w$ *last*, $(x, y, z, w)$.) A unit quaternion
+# $(\cos\frac{\theta}{2},\, \sin\frac{\theta}{2}\,\hat a)$ is a turn by $\theta$ about the unit
+# axis $\hat a$, so this one should be a quarter turn about $Y$. But the helpers refuse it:
 
 # %%
 p = np.array([0.3, 0.1, 0.5])
@@ -64,10 +64,10 @@ except ValueError as err:
     print("ValueError:", err)
 
 # %% [markdown]
-# Four decimals of $\frac{1}{\sqrt 2}$ are not quite enough: the norm is off by about $10^{-5}$,
-# and a quaternion that is not unit length also scales whatever it rotates. The helpers check
-# to $10^{-6}$ and say so rather than guess. Here the intent is clear, so normalise it and look
-# at the same pose as a rotation matrix, as an axis and angle, and as one 4x4 transform:
+# Four decimals of $\frac{1}{\sqrt 2}$ leave the norm off by about $10^{-5}$, and a quaternion
+# that is not unit length also scales what it rotates; the helpers check to $10^{-6}$. Here the
+# intent is clear, so normalise it, and see the pose as a rotation matrix, in axis-angle form
+# (an axis and the angle turned about it), and as one 4x4 transform:
 
 # %%
 quat = normalize_quat(quat_printed)
@@ -85,34 +85,10 @@ print(f"largest difference from rot_y(90 deg): {np.abs(R - rot_y(np.pi / 2)).max
 # The columns of $R$ are the body's own axes written in world coordinates: its $x$ axis now
 # points along world $-Z$, its $z$ axis along world $+X$. The last column of $T$ is the position.
 #
-# Count the numbers. The quaternion has 4 with one constraint (unit length); $R$ has 9 with six
-# constraints (unit, mutually perpendicular columns); $T$ has 16, of which the bottom row is
-# fixed. Each of them carries exactly three independent numbers of orientation, which is why
-# the rotation vector $\theta \hat a$ (3 numbers) plus the position (3 numbers) is enough. The
-# redundant forms are used anyway because they compose easily: rotations multiply, transforms
-# chain, and nothing jumps at $\pm 180°$ the way three angles can.
-#
-# Converting back and forth must lose nothing. Over a thousand random orientations, plus a
-# hundred within $10^{-9}$ rad of a half turn (where a quaternion's $w$ is zero and a careless
-# conversion divides by it):
-
-# %%
-rng = np.random.default_rng(2)
-rotations = [quat_to_mat(normalize_quat(v)) for v in rng.normal(size=(1000, 4))]
-rotations += [rot_axis(a, np.pi - 1e-9 * rng.uniform()) for a in rng.normal(size=(100, 3))]
-mat_quat_mat = max(np.abs(quat_to_mat(mat_to_quat(R)) - R).max() for R in rotations)
-quat_mat_quat = max(min(np.abs(mat_to_quat(quat_to_mat(q)) - s * q).max() for s in (1, -1))
-                    for q in map(mat_to_quat, rotations))
-inverse = max(np.abs(invert_transform(make_transform(R, v)) @ make_transform(R, v) - np.eye(4)).max()
-              for R, v in zip(rotations, rng.uniform(-1, 1, size=(len(rotations), 3))))
-print(f"{len(rotations)} rotations: R -> quat -> R error {mat_quat_mat:.1e}, quat -> R -> quat error {quat_mat_quat:.1e}, "
-      f"T^-1 T - I error {inverse:.1e}")
-print("q and -q give the same matrix:", np.allclose(quat_to_mat(quat), quat_to_mat(-quat), atol=1e-15))
-
-# %% [markdown]
-# The quaternion comparison allows a sign flip: $q$ and $-q$ are the same orientation (a turn
-# by $\theta$ about $\hat a$ equals a turn by $360° - \theta$ about $-\hat a$), so `mat_to_quat`
-# picks the one with $w \ge 0$, and at exactly a half turn either sign is right.
+# Each form carries exactly three numbers of orientation (the quaternion 4 with one
+# constraint, $R$ 9 with six); the redundant forms are used because they compose easily and
+# nothing jumps at $\pm 180°$ the way three angles can. A deep dive after the Summary shows
+# that the conversions lose nothing.
 #
 # ## The frames of an arm
 #
@@ -126,13 +102,10 @@ print("q and -q give the same matrix:", np.allclose(quat_to_mat(quat), quat_to_m
 #          └─ tool frame fixed to the gripper, origin at the TCP (site "end_effector")
 # ```
 #
-# MuJoCo stores the pose of every body frame after `mj_kinematics`: `data.xpos[i]` (position),
-# `data.xmat[i]` (the rotation matrix, flattened to 9 numbers) and `data.xquat[i]`; sites have
-# `data.site_xpos` and `data.site_xmat` (no quaternion). `body_pose` and `site_pose` read them
-# with a name check. All of them are **world** coordinates.
-#
-# Put the arm in a configuration where the tool points straight down, above the chapter's pick
-# point:
+# After `mj_kinematics` MuJoCo holds every body frame's pose in **world** coordinates:
+# `data.xpos[i]`, `data.xmat[i]` (9 numbers) and `data.xquat[i]`; sites have `data.site_xpos`
+# and `data.site_xmat`. `body_pose` and `site_pose` read them by name. The tool pointing
+# straight down, above the chapter's pick point:
 
 # %%
 model, data = load("arm6")
@@ -146,18 +119,41 @@ print("tool:  site_xpos", format_vector(data.site_xpos[ee]))
 print("       site_xmat\n" + format_matrix(data.site_xmat[ee].reshape(3, 3), indent="         "))
 
 # %% [markdown]
-# The base frame coincides with the world frame here (the model puts the pedestal at the
-# origin, unturned), which is why the source chapter can say that $T_{world,base}$ is "usually"
-# the identity. The tool frame's first column, its $x$ axis, is world $+Z$: this gripper works
-# along its **$-x$** axis (the XML says so: "the tool points along -X of this body"), so $-x$
-# points at the floor. Which tool axis is the approach direction is a convention of each robot
-# model; we will need it in scenario 2.
+# The base frame coincides with the world frame here (the pedestal is at the origin, unturned),
+# which is why the source chapter can say that $T_{world,base}$ is "usually" the identity.
+#
+# ### The tool frame: which axis points at the work?
+#
+# The tool frame's first column, its $x$ axis, is world $+Z$, although the tool points at the
+# floor: arm6's tool **approaches along its own $-x$ axis** (`models/arm6.xml` says "the tool
+# points along -X of this body" for `link6`, and the `end_effector` site adds no rotation).
+# Computed: the direction from the wrist centre (the origin of `link6`) to the TCP, written in
+# the tool frame:
+
+# %%
+T_world_tool = site_pose(model, data, "end_effector").T
+wrist_to_tcp = T_world_tool[:3, :3].T @ (T_world_tool[:3, 3] - body_pose(model, data, "link6").p)
+print("wrist centre -> TCP in tool coordinates:", format_vector(wrist_to_tcp / np.linalg.norm(wrist_to_tcp)))
+print("approach axis -x of the tool, in the world:", format_vector(-T_world_tool[:3, 0]))
+R_target_z = rot_x(np.pi)                 # "tool pointing down" for a +z-approach tool: its z along world -Z
+R_target_arm6 = R_target_z @ rot_y(np.pi / 2)  # the same target for arm6: x_arm6 = -z, y the same, z_arm6 = x
+print("target written for a +z tool, used on arm6: its -x points along", format_vector(-R_target_z[:, 0]))
+print("converted with rot_y(90 deg):              its -x points along", format_vector(-R_target_arm6[:, 0]))
+
+# %% [markdown]
+# Many robots use **$+z$** instead: the flange frame `tool0` of ROS-Industrial and the
+# mechanical-interface frame of ISO 9787 have $z$ pointing out of the flange, towards the work.
+# This matters whenever you write a target orientation. "Tool pointing down" is
+# $R_{world,tool}$ with its **first** column $(0, 0, 1)$ for arm6 (so that $-x$ is down), not its
+# third column $(0, 0, -1)$. A target orientation copied from a $+z$ robot must be turned by the
+# fixed rotation between the two conventions, $R_{arm6} = R_{+z}\, R_y(90°)$; used as it is, it
+# points arm6's tool sideways, as the third line above shows. The same holds for offsets along
+# the tool (scenario 2 below).
 #
 # ### Joint frames move with their joints
 #
-# MuJoCo gives a joint no frame of its own: a hinge turns its body, so the body's frame is the
-# joint frame. `data.xanchor` and `data.xaxis` say where each joint axis is, in world
-# coordinates:
+# A hinge turns its body, so the body's frame is the joint frame; `data.xanchor` and
+# `data.xaxis` give each joint axis in world coordinates:
 
 # %%
 J = [f"j{k}" for k in range(1, 7)]
@@ -165,9 +161,8 @@ for f in joint_frames(model, data, J):
     print(f"{f.joint} turns {f.body}: frame origin {format_vector(f.pose.p)} m, axis {format_vector(f.axis)}")
 
 # %% [markdown]
-# Turn the shoulder `j2` by 30° and compare every frame with where it was. Frames before the
-# joint do not notice, the joint's own frame turns about its axis without moving its origin,
-# and every frame after it is carried along:
+# Turn the shoulder `j2` by 30°: frames before it do not notice, its own frame turns about its
+# axis without moving its origin, and every frame after it is carried along:
 
 # %%
 before = {f.joint: f.pose for f in joint_frames(model, data, J)} | {"tool": site_pose(model, data, "end_effector")}
@@ -182,10 +177,9 @@ data.qpos[:6] = q
 mujoco.mj_kinematics(model, data)
 
 # %% [markdown]
-# This is forward kinematics (正运动学) in one picture: each frame is its parent's frame times
-# a fixed offset times its joint's motion, from the inside out. MuJoCo does it for us; the
-# chain for the tool is one product of transforms, for example the link6 frame times the fixed
-# offset of the `end_effector` site inside it (from `model.site_pos` and `model.site_quat`):
+# This is forward kinematics (正运动学): each frame is its parent's frame times a fixed offset
+# times its joint's motion. The tool, for example, is the link6 frame times the fixed offset of
+# the `end_effector` site inside it (`model.site_pos`, `model.site_quat`):
 
 # %%
 T_world_link6 = body_pose(model, data, "link6").T
@@ -213,33 +207,25 @@ for row in rows:
 print(f"TCP to target: {np.linalg.norm(p_target - p_tcp):.3f} m")
 
 # %% [markdown]
-# * **Joint angles** are what the robot *senses*: six numbers in radians (shown in degrees),
-#   one per joint, read by the encoders. They live in joint space, not in the room.
-# * The **TCP position** is what is *computed* from them: three numbers in metres, in a frame
-#   (here the world). It changes when $q$ changes, and, as the next section shows, when the
-#   base moves with $q$ unchanged.
+# * **Joint angles** are what the robot *senses*: one number per joint (rad), read by the
+#   encoders. They live in joint space, not in the room.
+# * The **TCP position** is *computed* from them: three numbers in metres, in a frame. It
+#   changes when $q$ changes, and when the base moves with $q$ unchanged.
 # * The **target** is what you *want*. Nothing makes the TCP equal to it until an inverse
-#   kinematics solver (逆运动学) finds a $q$ that does; here the gripper hovers about 0.3 m
-#   above it (the distance printed above).
+#   kinematics solver (逆运动学) finds a $q$ that does; here the gripper hovers about 0.3 m above it.
 #
-# Mixing them up gives errors with the wrong units (radians compared with metres) or in the
-# wrong place (a base-frame target handed to a world-frame controller). The second kind is the
-# subject of the rest of this chapter.
+# Mixing them up gives errors in the wrong units (radians against metres) or in the wrong place
+# (a base-frame target handed to a world-frame controller), the subject of the rest of the chapter.
 #
 # ## A base that is not at the origin
 #
 # Real robots stand on tables, rails and mobile platforms, so $T_{world,base}$ is rarely the
-# identity. The MJCF file welds the pedestal to the world at a fixed spot, but that spot is
-# just two arrays of the compiled model: `model.body_pos` and `model.body_quat` of the arm's
-# **root body**, the body on the path from the world to the tool site whose parent is the
-# world. `MovableBase` finds that body, writes the two arrays, and lets `mj_kinematics` carry
-# the whole arm along. Nothing is recompiled and $q$ is not touched.
-#
-# For the rest of the chapter we load the arm with two extra marker sites, so that MuJoCo
-# itself computes the points we will transform by hand: `pick` at the chapter's pick point on
-# the base body, and `tool_tip` 0.05 m beyond the TCP along the tool's approach axis ($-x$) on
-# link6. (`load_with_sites` adds them through `mujoco.MjSpec` at load time; the XML file stays
-# as it is.)
+# identity. Where the pedestal is welded to the world is two arrays of the compiled model,
+# `model.body_pos` and `model.body_quat` of the arm's **root body** (the one whose parent is
+# the world); `MovableBase` writes them, and `mj_kinematics` carries the arm along, with $q$
+# untouched. The arm is loaded with two extra marker sites, so that MuJoCo computes the points
+# we will transform by hand: `pick` at the chapter's pick point on the base, and `tool_tip`
+# 0.05 m beyond the TCP along the tool's approach axis ($-x$).
 
 # %%
 p_pick_base = np.array(PICK_POS_BASE)
@@ -264,10 +250,9 @@ print("q is unchanged:", np.array_equal(data.qpos[:6], q), "; the TCP in the wor
 #
 # ### Scenario 1: a world point in base coordinates
 #
-# MuJoCo (or a camera, or a motion-capture system) reports positions in the world frame; the
-# robot's controller thinks in its base frame. The conversion is the inverse of the base pose:
-# $p_{base} = T_{world,base}^{-1}\, p_{world}$. Check it on the TCP, whose base coordinates we
-# know independently: they are what forward kinematics gives with the base at the origin.
+# MuJoCo (or a camera) reports world positions; the controller thinks in its base frame:
+# $p_{base} = T_{world,base}^{-1}\, p_{world}$. Check it on the TCP, whose base coordinates are
+# what forward kinematics gives with the base at the origin.
 
 # %%
 ee = site_id(model, "end_effector")
@@ -282,10 +267,9 @@ print(f"error if the base is ignored:     {np.linalg.norm(p_world - T_base_tool[
 # ### Scenario 2: an offset in the tool frame, in world coordinates
 #
 # A tool tip 5 cm along the approach axis is a fixed point in the tool frame,
-# $p_{tool} = (-0.05, 0, 0)$ m for this gripper, and $p_{world} = T_{world,tool}\, p_{tool}$.
-# MuJoCo's `tool_tip` site is the check. Two ways to get it wrong: adding the offset as if the
-# tool's axes were the world's, and copying the source chapter's $(0, 0, 0.05)$, which assumes
-# a tool whose approach axis is its $z$ (a common convention, but not this model's):
+# $p_{tool} = (-0.05, 0, 0)$ m for this gripper, and $p_{world} = T_{world,tool}\, p_{tool}$;
+# MuJoCo's `tool_tip` site is the check. Two ways to get it wrong: adding the offset in world
+# axes, and copying the source chapter's $(0, 0, 0.05)$, written for a $+z$-approach tool:
 
 # %%
 T_world_tool = site_pose(model, data, "end_effector").T
@@ -297,19 +281,16 @@ print(f"error if the offset is added in world axes:   {np.linalg.norm(T_world_to
 print(f"error with the chapter's offset (0, 0, 0.05): {np.linalg.norm(transform_point(T_world_tool, [0, 0, 0.05]) - p_tip_mujoco):.3f} m")
 
 # %% [markdown]
-# Both mistakes move the tip 5 cm, but at right angles to the correct direction, so both miss
-# by $\sqrt{0.05^2 + 0.05^2} \approx 0.071$ m. The tool points straight down, so its approach
-# axis is world $-Z$, not world $-X$; and the tool's $z$ axis is horizontal here (it is the
-# fingers' height direction), so "(0, 0, 0.05)" lands beside the TCP instead of below it. Check
-# which tool axis is the working one before borrowing someone else's offsets.
+# Both mistakes move the tip 5 cm at right angles to the correct direction, so both miss by
+# $\sqrt{0.05^2 + 0.05^2} \approx 0.071$ m: the approach axis is world $-Z$ here, not world
+# $-X$, and the tool's $z$ axis is horizontal, so "(0, 0, 0.05)" lands beside the TCP.
 #
 # ### Scenario 3: a pick point from the base frame to the world
 #
-# Pick and place positions are usually taught in the robot's base frame, so that they stay
-# valid when the robot is moved together with its workcell. To compare one with anything
-# MuJoCo reports, bring it into the world: $p_{world} = T_{world,base}\, p_{base}$. The source
-# chapter's example is $p_{base} = (-0.18, -0.30, 0.02)$ m (the block's centre, 2 cm above the
-# floor, 0.35 m from the J1 axis):
+# Pick points are usually taught in the base frame, so that they stay valid when the robot
+# moves with its workcell. To compare one with what MuJoCo reports, bring it into the world:
+# $p_{world} = T_{world,base}\, p_{base}$, here for the source chapter's
+# $p_{base} = (-0.18, -0.30, 0.02)$ m:
 
 # %%
 p_pick_world = transform_point(T_world_base, p_pick_base)
@@ -320,11 +301,10 @@ print(f"agreement with MuJoCo's site:     {np.linalg.norm(p_pick_world - p_pick_
 print(f"error if the base is ignored:     {np.linalg.norm(p_pick_base - p_pick_mujoco):.3f} m")
 
 # %% [markdown]
-# More than half a metre off is the difference between picking the block and grabbing air. The
-# error grows
-# with the base offset, and with the distance of the point from the base, because a rotation
-# swings far points further: the same 40° turn with no displacement at all still moves the pick
-# point, 0.35 m from the axis, by $2 \cdot 0.35 \sin 20° \approx 0.24$ m:
+# More than half a metre off: grabbing air instead of the block. The error grows with the base
+# offset and with the point's distance from the base, since a rotation swings far points
+# further: a 40° turn alone moves the pick point, 0.35 m from the axis, by
+# $2 \cdot 0.35 \sin 20° \approx 0.24$ m:
 
 # %%
 for label, T in [("moved only", xyz_yaw_transform(0.30, -0.20)), ("turned only", xyz_yaw_transform(0, 0, 0, np.radians(40))),
@@ -341,33 +321,49 @@ for label, T in [("moved only", xyz_yaw_transform(0.30, -0.20)), ("turned only",
 #
 # Read the subscripts: neighbouring indices cancel ($T_{B,world}\,T_{world,A} = T_{B,A}$), which
 # is a quick check that a chain of transforms is in the right order. Scenario 1 is A = world,
-# scenario 3 is B = world, scenario 2 is A = tool, B = world. The source chapter's mnemonic
-# writes it the other way round, $T_{world,B}\, T_{world,A}^{-1}\, p_A$ ("target frame's
-# transform times the inverse of the source frame's"), where $T_{world,X}$ is the pose of frame
-# X in the world as in its own scenario 1. Try both on the tool tip expressed in the base frame,
-# where MuJoCo's numbers give the right answer:
-
-# %%
-p_tip_base_truth = transform_point(invert_transform(T_world_base), p_tip_mujoco)
-p_tip_base = change_frame(p_tip_tool, T_world_tool, T_world_base)
-p_mnemonic = transform_point(T_world_base @ invert_transform(T_world_tool), p_tip_tool)
-print("tool tip in base coordinates      ", format_vector(p_tip_base), "m")
-print(f"rule p_B = T_world_B^-1 T_world_A p_A: error {np.linalg.norm(p_tip_base - p_tip_base_truth):.1e} m")
-print(f"the chapter's mnemonic as written:     error {np.linalg.norm(p_mnemonic - p_tip_base_truth):.3f} m")
+# scenario 3 is B = world, scenario 2 is A = tool, B = world. (The source chapter's mnemonic
+# writes the product the other way round; a deep dive after the Summary shows why that fails.)
 
 # %% [markdown]
-# The mnemonic as printed only works if its $T$s mean the opposite (world-in-frame instead of
-# frame-in-world), which contradicts the chapter's own scenario 1. With the subscript
-# convention of this book there is nothing to memorise: write the frames, cancel neighbours.
+# ## Exercise 2.1: chain two transforms
 #
+# A base stands at $(0.6, -0.4, 0.1)$ m, turned 30° about $Z$ (`EXERCISE_2_1["T_world_base"]`).
+# In its own frame the tool is at $(0.25, 0.15, 0.35)$ m, pointing down
+# (`EXERCISE_2_1["T_base_tool"]`). Compute $T_{world,tool}$, the tool's pose in the world. The
+# stored answer is a typical first attempt: read what the checker says, then change it and run
+# the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Write the subscripts out: which product makes the neighbouring indices cancel and leaves
+# `world` on the left and `tool` on the right?
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# $T_{world,tool} = T_{world,base}\, T_{base,tool}$: the inner subscripts (base, base) cancel.
+# The reversed product has no meaning (the base pose applied in tool coordinates); its entries
+# are off by up to 0.5.
+#
+# ```python
+# my_T_world_tool = EXERCISE_2_1["T_world_base"] @ EXERCISE_2_1["T_base_tool"]
+# ```
+#
+# </details>
+
+# %%
+my_T_world_tool = EXERCISE_2_1["T_base_tool"] @ EXERCISE_2_1["T_world_base"]
+print(check_exercise_2_1(my_T_world_tool))
+
+# %% [markdown]
 # ## Live demo: move and turn the base
 #
-# The sliders move the base in $x$ and $y$ and turn it about $Z$ (and turn joint `j1`). Long
-# thin arrows are the world frame, thick arrows the base frame, short ones the tool frame
-# ($x$ red, $y$ green, $z$ blue); the yellow ball is the pick point, defined in the base frame.
-# Watch the readout: the pick point's base coordinates never change, its world coordinates do,
-# and so does $T_{world,base}$. The red cube is the block, which stays where the world put it.
-# Without a kernel, the two scrubbers below the demo sweep the yaw and the $x$ offset.
+# The sliders move the base in $x$ and $y$, turn it about $Z$, and turn joint `j1`. Long thin
+# arrows are the world frame, thick arrows the base frame, short ones the tool frame ($x$ red,
+# $y$ green, $z$ blue); the yellow ball is the pick point, defined in the base frame, and the
+# red cube is the block, fixed in the world. In the readout the pick point's base coordinates
+# never change; its world coordinates do.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -380,31 +376,43 @@ explorer.offline("x", np.linspace(-0.4, 0.4, 21), title="Slide the base along wo
 explorer
 
 # %% [markdown]
-# ## Many random bases
+# ## Exercise 2.2: a base pose from a ROS message
 #
-# One base pose could agree by luck. The claim is general: for any base pose and any $q$, the
-# tool's world pose is the base pose times the tool pose that forward kinematics gives with the
-# base at the origin, $T_{world,tool} = T_{world,base}\, T_{base,tool}(q)$. Test it on 300 random
-# bases (any orientation, within 1 m of the origin) and random joint values within the limits:
+# A localisation node reports the robot's base pose as ROS does: position
+# `EXERCISE_2_2["p_world_base"]` $= (1.2, 0.5, 0)$ m and orientation
+# `EXERCISE_2_2["quat_xyzw"]` $= (0, 0, 0.5, 0.8660254)$, in $(x, y, z, w)$ order. A point sits
+# at `EXERCISE_2_2["p_base"]` $= (0.4, -0.1, 0.3)$ m in the base frame. Where is it in the world
+# (m)? The stored answer is a typical first attempt: read what the checker says, then change
+# it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Which order does `quat_to_mat` expect? Which turn is $(0, 0, \sin 30°, \cos 30°)$?
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# armbook (like MuJoCo) wants $(w, x, y, z)$, so reorder first: $(0.8660254, 0, 0, 0.5)$, a
+# turn of 60° about $Z$. Then $p_{world} = T_{world,base}\, p_{base} \approx (1.4866, 0.7964, 0.3)$ m.
+# Passed in the wrong order, the same four numbers are silently read as a half turn about an
+# axis tilted towards $Z$.
+#
+# ```python
+# x, y, z, w = ros["quat_xyzw"]
+# T_world_base_ros = make_transform(quat_to_mat([w, x, y, z]), ros["p_world_base"])
+# my_p_world = transform_point(T_world_base_ros, ros["p_base"])
+# ```
+#
+# </details>
 
 # %%
-rng = np.random.default_rng(7)
-lo, hi = model.jnt_range[:6].T
-worst_p = worst_R = 0.0
-for _ in range(300):
-    data.qpos[:6] = rng.uniform(lo, hi)
-    base.reset(data)
-    T_base_tool = site_pose(model, data, "end_effector").T
-    T_world_base = make_transform(quat_to_mat(normalize_quat(rng.normal(size=4))), rng.uniform(-1, 1, 3))
-    base.place(T_world_base, data)
-    error = np.abs(T_world_base @ T_base_tool - site_pose(model, data, "end_effector").T)
-    worst_p, worst_R = max(worst_p, error[:3, 3].max()), max(worst_R, error[:3, :3].max())
-print(f"largest difference from MuJoCo over 300 bases: position {worst_p:.1e} m, rotation matrix entries {worst_R:.1e}")
+ros = EXERCISE_2_2  # the base pose as the ROS message gives it, and the point in the base frame
+T_world_base_ros = make_transform(quat_to_mat(ros["quat_xyzw"]), ros["p_world_base"])
+my_p_world = transform_point(T_world_base_ros, ros["p_base"])
+print(check_exercise_2_2(my_p_world))
 
 # %% [markdown]
-# The differences are a few units of the last digit of a float64 (about $2 \cdot 10^{-16}$ for
-# numbers near 1): the chain of transforms *is* what MuJoCo computes, up to rounding.
-#
 # ## Check yourself
 #
 # 1. A quaternion is printed as $(0.7071, 0.7071, 0, 0)$. What orientation is it, and why does
@@ -433,16 +441,96 @@ print(f"largest difference from MuJoCo over 300 bases: position {worst_p:.1e} m,
 #
 # ## Summary
 #
-# * A pose is a position and an orientation: six independent numbers, usually stored
-#   redundantly as position + unit quaternion $(w, x, y, z)$, as $(R, p)$, or as the 4x4
-#   transform $T = [[R, p], [0, 1]]$. The helpers convert between them exactly (to rounding)
-#   and reject quaternions that are not unit length and matrices that are not rotations.
-# * An arm's frames run world → base → one frame per joint → tool (TCP). MuJoCo reports all
-#   of them in world coordinates: `data.xpos/xmat/xquat` for bodies, `data.site_xpos/site_xmat`
-#   for sites.
+# * A pose is six independent numbers, stored as position + unit quaternion, as $(R, p)$, or
+#   as $T = [[R, p], [0, 1]]$. MuJoCo's quaternions are $(w, x, y, z)$; ROS and scipy write
+#   $(x, y, z, w)$.
+# * An arm's frames run world → base → joint frames → tool (TCP); MuJoCo reports them all in
+#   world coordinates (`data.xpos/xmat/xquat`, `data.site_xpos/site_xmat`).
+# * arm6's tool approaches along its own $-x$ axis, where `tool0`/ISO 9787 tools use $+z$: a
+#   target orientation or tool offset written for one convention must be converted for the other.
 # * Joint angles (sensed, rad), the TCP position (computed, m, in some frame) and a target
 #   (wanted, m, in some frame) are three different things.
 # * $T_{a,b}$ is frame b's pose in frame a; transforms chain when neighbouring subscripts match,
 #   and $p_B = T_{world,B}^{-1}\, T_{world,A}\, p_A$ moves any point between frames. Forgetting
-#   a displaced and turned base put the chapter's pick point more than half a metre off; the
-#   correct chain agrees with MuJoCo to rounding error ($10^{-15}$ m and below).
+#   the moved base put the pick point more than half a metre off.
+
+# %% [markdown]
+# ## Deep dive: conversions that lose nothing
+#
+# *How exactly the pose forms convert into each other, near the awkward half turn too; the rest
+# of the book does not depend on this section.*
+#
+# Converting back and forth must lose nothing. Over a thousand random orientations, plus a
+# hundred within $10^{-9}$ rad of a half turn (where a quaternion's $w$ is zero and a careless
+# conversion divides by it):
+
+# %%
+rng = np.random.default_rng(2)
+rotations = [quat_to_mat(normalize_quat(v)) for v in rng.normal(size=(1000, 4))]
+rotations += [rot_axis(a, np.pi - 1e-9 * rng.uniform()) for a in rng.normal(size=(100, 3))]
+mat_quat_mat = max(np.abs(quat_to_mat(mat_to_quat(R)) - R).max() for R in rotations)
+quat_mat_quat = max(min(np.abs(mat_to_quat(quat_to_mat(q)) - s * q).max() for s in (1, -1))
+                    for q in map(mat_to_quat, rotations))
+inverse = max(np.abs(invert_transform(make_transform(R, v)) @ make_transform(R, v) - np.eye(4)).max()
+              for R, v in zip(rotations, rng.uniform(-1, 1, size=(len(rotations), 3))))
+print(f"{len(rotations)} rotations: R -> quat -> R error {mat_quat_mat:.1e}, quat -> R -> quat error {quat_mat_quat:.1e}, "
+      f"T^-1 T - I error {inverse:.1e}")
+print("q and -q give the same matrix:", np.allclose(quat_to_mat(quat), quat_to_mat(-quat), atol=1e-15))
+
+# %% [markdown]
+# The quaternion comparison allows a sign flip: $q$ and $-q$ are the same orientation (a turn
+# by $\theta$ about $\hat a$ equals a turn by $360° - \theta$ about $-\hat a$), so `mat_to_quat`
+# picks the one with $w \ge 0$, and at exactly a half turn either sign is right.
+
+# %% [markdown]
+# ## Deep dive: the source chapter's mnemonic
+#
+# *Why the source chapter's memory aid for changing frames fails with this book's subscripts;
+# the rest of the book does not depend on this section.*
+#
+# The source chapter writes the rule as $T_{world,B}\, T_{world,A}^{-1}\, p_A$ ("target frame's
+# transform times the inverse of the source frame's"), where $T_{world,X}$ is the pose of frame
+# X in the world as in its own scenario 1. Try both on the tool tip expressed in the base frame,
+# where MuJoCo's numbers give the right answer:
+
+# %%
+p_tip_base_truth = transform_point(invert_transform(T_world_base), p_tip_mujoco)
+p_tip_base = change_frame(p_tip_tool, T_world_tool, T_world_base)
+p_mnemonic = transform_point(T_world_base @ invert_transform(T_world_tool), p_tip_tool)
+print("tool tip in base coordinates      ", format_vector(p_tip_base), "m")
+print(f"rule p_B = T_world_B^-1 T_world_A p_A: error {np.linalg.norm(p_tip_base - p_tip_base_truth):.1e} m")
+print(f"the chapter's mnemonic as written:     error {np.linalg.norm(p_mnemonic - p_tip_base_truth):.3f} m")
+
+# %% [markdown]
+# The mnemonic as printed only works if its $T$s mean the opposite (world-in-frame instead of
+# frame-in-world), which contradicts the chapter's own scenario 1. With the subscript
+# convention of this book there is nothing to memorise: write the frames, cancel neighbours.
+
+# %% [markdown]
+# ## Deep dive: many random bases
+#
+# *A test that the chain of transforms is exactly what MuJoCo computes, for any base; the rest
+# of the book does not depend on this section.*
+#
+# One base pose could agree by luck. The claim is general: for any base pose and any $q$, the
+# tool's world pose is the base pose times the tool pose that forward kinematics gives with the
+# base at the origin, $T_{world,tool} = T_{world,base}\, T_{base,tool}(q)$. Test it on 300 random
+# bases (any orientation, within 1 m of the origin) and random joint values within the limits:
+
+# %%
+rng = np.random.default_rng(7)
+lo, hi = model.jnt_range[:6].T
+worst_p = worst_R = 0.0
+for _ in range(300):
+    data.qpos[:6] = rng.uniform(lo, hi)
+    base.reset(data)
+    T_base_tool = site_pose(model, data, "end_effector").T
+    T_world_base = make_transform(quat_to_mat(normalize_quat(rng.normal(size=4))), rng.uniform(-1, 1, 3))
+    base.place(T_world_base, data)
+    error = np.abs(T_world_base @ T_base_tool - site_pose(model, data, "end_effector").T)
+    worst_p, worst_R = max(worst_p, error[:3, 3].max()), max(worst_R, error[:3, :3].max())
+print(f"largest difference from MuJoCo over 300 bases: position {worst_p:.1e} m, rotation matrix entries {worst_R:.1e}")
+
+# %% [markdown]
+# The differences are a few units of the last digit of a float64 (about $2 \cdot 10^{-16}$ for
+# numbers near 1): the chain of transforms *is* what MuJoCo computes, up to rounding.

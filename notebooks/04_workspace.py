@@ -31,7 +31,7 @@
 import numpy as np
 
 # Built on armbook.workspace, armbook.planar (this chapter's concept modules)
-from armbook.exercises.ch04_workspace import check_exercise_2
+from armbook.exercises.ch04_workspace import check_exercise_4_1, check_exercise_4_2, check_exercise_4_3
 from armbook.planar import fk_2link, ik_2link
 from armbook.workspace import annulus_radii, quick_distance_test, reach_report
 
@@ -197,30 +197,116 @@ for p in [(0.6, 0.0), (0.4, 0.2), (0.02, 0.0)]:
 # So use it as a screen before an inverse-kinematics solve, never as a proof that the solve
 # must succeed.
 #
-# ## Exercise 2
+# ## Exercise 4.1: which points can it reach?
 #
-# A 2-link arm has $L_1 = 0.3$ m and $L_2 = 0.25$ m. Which of the points $(0.4, 0.2)$,
-# $(0.6, 0)$ and $(0.1, 0.05)$ can it reach? Write your answers as `True` (reachable) or
-# `False`, in that order, and run the check. The answers below are a first guess that is not
-# entirely right; the checker explains which one and why. Change them and run the cell again.
+# This is exercise 1 of the source chapter. A 2-link arm has $L_1 = 0.3$ m and
+# $L_2 = 0.25$ m. Which of the points $(0.4, 0.2)$, $(0.6, 0)$ and $(0.1, 0.05)$ can it reach?
+# Write your answers as `True` (reachable) or `False`, in that order, and run the check. The
+# answers below are a first guess that is not entirely right; the checker explains which one
+# and why. Change them and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Compute $r = \sqrt{x^2 + z^2}$ for each point and compare it with the two radii
+# $|L_1 - L_2| = 0.05$ m and $L_1 + L_2 = 0.55$ m.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# $r = 0.447$, $0.600$ and $0.112$ m. Only the second lies outside $[0.05, 0.55]$ m:
+#
+# ```python
+# my_answers = [True, False, True]
+# ```
+#
+# </details>
 
 # %%
 my_answers = [True, True, True]
-print(check_exercise_2(my_answers))
+print(check_exercise_4_1(my_answers))
+
+# %% [markdown]
+# ## Exercise 4.2: both elbows, in degrees
+#
+# The same arm ($L_1 = 0.3$ m, $L_2 = 0.25$ m) should put its tip at $(x, z) = (0.2, 0.35)$ m.
+# Find both elbow solutions $(q_1, q_2)$ **in degrees**, with the book's convention that an
+# angle is measured from $+Z$ towards $+X$. Work them out with the law of cosines (a calculator
+# or `np.arccos` and `np.arctan2` are fine; `ik_2link` is not). The first attempt below found
+# one elbow and then simply flipped the sign of $q_2$ for the other: the checker says what that
+# misses. Change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# $\cos q_2 = (r^2 - L_1^2 - L_2^2) / (2 L_1 L_2)$ gives $\pm q_2$. For *each* sign,
+# $q_1 = \operatorname{atan2}(x, z) - \operatorname{atan2}(L_2 \sin q_2,\; L_1 + L_2 \cos q_2)$:
+# the correction term changes sign with $q_2$, so the two $q_1$ differ.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# $r^2 = 0.1625$ m², $\cos q_2 = 0.0667$, $q_2 = \pm 86.18°$; $\operatorname{atan2}(0.2, 0.35) = 29.74°$
+# and the correction is $\pm 38.23°$ (the checker prints these steps):
+#
+# ```python
+# x, z, L1, L2 = 0.2, 0.35, 0.3, 0.25
+# q2 = np.arccos((x**2 + z**2 - L1**2 - L2**2) / (2 * L1 * L2))
+# my_elbows = [np.degrees([np.arctan2(x, z) - np.arctan2(L2 * np.sin(s * q2), L1 + L2 * np.cos(s * q2)), s * q2])
+#              for s in (1, -1)]          # about (-8.48, 86.18) and (67.97, -86.18)
+# ```
+#
+# </details>
+
+# %%
+my_elbows = [(-8.5, 86.2), (-8.5, -86.2)]
+print(check_exercise_4_2(my_elbows))
+
+# %% [markdown]
+# ## Exercise 4.3: the ring of a 3-link arm
+#
+# Add a third link: a planar arm with $L_1 = 0.3$ m, $L_2 = 0.45$ m and $L_3 = 0.1$ m, every
+# hinge free to turn all the way round. What are the inner and outer radius
+# $(r_{min}, r_{max})$ of its workspace, in metres? Does it have a hole at all? The first
+# attempt below reused the 2-link formula for the hole; change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# The outer radius is the stretched arm. For the inner one, ask when the tip can come all the
+# way back to the shoulder: the links must be able to form a closed polygon, which fails only
+# when one link is longer than all the others together.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# $r_{max} = 0.3 + 0.45 + 0.1 = 0.85$ m. The 0.45 m link is longer than the other two together
+# (0.4 m), so the tip cannot reach the shoulder: $r_{min} = 0.45 - 0.4 = 0.05$ m. In general
+# $r_{min} = \max(0,\; L_{longest} - \text{sum of the others})$ (`annulus_radii_chain`).
+#
+# ```python
+# my_ring = (0.05, 0.85)
+# ```
+#
+# </details>
+
+# %%
+my_ring = (0.15, 0.85)
+print(check_exercise_4_3(my_ring))
 
 # %% [markdown]
 # ## Check yourself
 #
 # 1. Why is the workspace of a 2-link arm with $L_1 = L_2$ a full disc?
-# 2. An arm has $L_1 = 0.2$ m and $L_2 = 0.5$ m. What is the smallest distance its tip can
-#    have from the shoulder?
+# 2. How many elbow solutions reach a point *on* the outer circle, and why?
 # 3. A target passes the quick distance test. Name two reasons why an IK solver may still fail.
 # 4. Why do random joint samples rarely land exactly on the outer circle?
 #
 # <details><summary>Answers</summary>
 #
 # 1. The hole has radius $|L_1 - L_2| = 0$: folding the arm brings the tip back to the shoulder.
-# 2. $|0.2 - 0.5| = 0.3$ m; the long forearm cannot fold closer than that.
+# 2. One: the outer circle needs the stretched arm, $q_2 = 0$, and there the two elbows
+#    ($q_2 > 0$ and $q_2 < 0$) merge into a single configuration.
 # 3. The target may be in the inner hole, cut off by joint limits, blocked by a collision, or
 #    reachable in position but not in the required orientation.
 # 4. The outer circle needs $q_2 = 0$ exactly: a set of measure zero in joint space.

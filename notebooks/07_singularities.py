@@ -18,21 +18,18 @@
 #
 # **Learning goals.** After this chapter you can
 #
-# 1. say what a singular configuration (奇异位形) is, both as a picture and as a singular value that is zero;
-# 2. read a Jacobian's SVD as "each direction is multiplied by 1/σ" and predict when the
-#    pseudo-inverse blows up;
-# 3. pick the right "smallest singular value" for a planar arm whose Jacobian has a row that is zero by construction;
-# 4. explain what damped least squares (阻尼最小二乘, DLS) does, derive its largest possible step, and
-#    choose λ knowing what you trade;
-# 5. explain why *nearly* singular is more dangerous than *exactly* singular, and what `rcond` does;
-# 6. find and recognise the boundary, wrist and shoulder singularities of a 6-axis arm.
+# 1. say what a singular configuration (奇异位形) is, as a picture and as a singular value that is zero;
+# 2. read a Jacobian's SVD as "each direction is multiplied by 1/σ" and predict when the pseudo-inverse blows up;
+# 3. pick the right "smallest singular value" for a planar arm;
+# 4. write the damped least squares (阻尼最小二乘, DLS) step yourself, bound its largest step and choose λ,
+#    fixed or adapted to σ_min;
+# 5. explain why *nearly* singular is more dangerous than *exactly* singular;
+# 6. recognise the boundary, wrist and shoulder singularities of a 6-axis arm.
 #
-# Stretch your arm out fully towards something just out of reach. You cannot get one
-# centimetre further, however you bend your elbow: in that pose one direction of hand
-# motion is simply gone. A **singularity** is such a pose for a robot. At the pose itself
-# the tool cannot move in some direction at all; close to it, it can, but only with joint
-# motion that grows without bound as the pose approaches the singularity. An inverse
-# kinematics step that blindly asks for the motion anyway makes the joints spin.
+# Stretch your arm out towards something just out of reach: however you bend your elbow, you
+# get no further; one direction of hand motion is gone. A **singularity** is such a pose for a
+# robot. Close to it the tool can still move that way, but only with joint motion that grows
+# without bound, and an IK step that asks for it anyway makes the joints spin.
 
 # %%
 import math
@@ -45,9 +42,11 @@ import numpy as np
 from armbook.jacobian import motion_plane, site_jacobian
 from armbook.joints import path_joints, scalar_joints, set_q
 from armbook.models import load
-from armbook.singularity import dls_gain_max, dls_step, lost_direction, pinv_step, sigma_min, singular_values
-from armbook.studies.ch07_singularities import (SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA, format_sweep_table,
-                                                near_straight_q, planar_jacobian, planar_sweep)
+from armbook.singularity import (adaptive_damping, adaptive_dls_step, dls_gain_max, dls_step, lost_direction, pinv_step,
+                                 sigma_min, singular_values, switched_step)
+from armbook.studies.ch07_singularities import (ADAPTIVE_THRESHOLD, SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA,
+                                                format_strategy_table, format_sweep_table, near_straight_q,
+                                                planar_jacobian, planar_sweep, strategy_sweep)
 
 model, data = load("planar_3link")
 joints = scalar_joints(model)
@@ -55,10 +54,9 @@ joints = scalar_joints(model)
 # %% [markdown]
 # ## A direction that is lost
 #
-# The book's 3-link planar arm (`models/planar_3link.xml`) has three 0.3 m links and three
-# hinges about $Y$, so its tip moves in the $XZ$ plane. Stand it straight up, $q = 0$, and
-# look at the position Jacobian $J_{pos} = \partial p / \partial q$ (m/rad) that MuJoCo's
-# `mj_jacSite` returns:
+# The 3-link planar arm (`models/planar_3link.xml`) has three 0.3 m links and three hinges
+# about $Y$: its tip moves in the $XZ$ plane. Stand it straight up, $q = 0$, and look at the
+# position Jacobian $J_{pos} = \partial p / \partial q$ (m/rad):
 
 # %%
 set_q(model, data, joints, [0.0, 0.0, 0.0])
@@ -67,15 +65,10 @@ print("J_pos at q = 0 (rows x, y, z; m/rad):")
 print(np.round(J_pos, 4))
 
 # %% [markdown]
-# Every column is horizontal: each joint, turned a little, swings the tip sideways along $X$,
-# and none of them can push it further up along $Z$, the direction the arm points. The $z$-row
-# is zero *in this pose*. (The $y$-row is zero too, but for a different reason: it is zero in
-# every pose, because all three hinges turn about $Y$.) With two rows gone, the matrix has rank 1:
-# of the two directions the tip moves in, one is lost.
-#
-# Now take the pose the chapter uses, slightly bent: $q = (\varepsilon, -\varepsilon, \varepsilon/2)$
-# with $\varepsilon = 0.01$ rad. The $z$-row comes back, but tiny; asking for 1 cm along $Z$
-# needs a large joint step, and the linear prediction $J \Delta q$ still delivers it exactly:
+# Every joint swings the tip sideways along $X$; none can push it further up along $Z$. The
+# $z$-row is zero *in this pose* (the $y$-row is zero in every pose: all hinges turn about $Y$).
+# Bend the arm slightly, $q = (\varepsilon, -\varepsilon, \varepsilon/2)$ with
+# $\varepsilon = 0.01$ rad: the $z$-row comes back, tiny, and 1 cm along $Z$ needs a large joint step:
 
 # %%
 eps = 0.01
@@ -95,14 +88,12 @@ print(f"J_pos @ dq = {np.round(J_pos @ dq, 6) + 0.0} m  (the linear model is sat
 #
 # $$J = U \Sigma V^\mathsf{T} = \sum_i \sigma_i\, u_i v_i^\mathsf{T}, \qquad \sigma_1 \ge \sigma_2 \ge \dots \ge 0 .$$
 #
-# Read it from right to left: moving the joints along the unit combination $v_i$ moves the tool
-# along the unit direction $u_i$ at the rate $\sigma_i$ (m/rad). The pseudo-inverse (伪逆) runs it
-# backwards,
+# Joint motion along the unit vector $v_i$ moves the tool along $u_i$ at the rate $\sigma_i$
+# (m/rad). The pseudo-inverse (伪逆) runs it backwards,
 #
 # $$\Delta q = J^{+} \Delta x = \sum_i \frac{u_i \cdot \Delta x}{\sigma_i}\, v_i ,$$
 #
-# so each component of the wanted step is **divided by its σ**. A singular value near zero turns
-# a millimetre into radians. For the arm at ε = 0.01, using the two rows that carry motion (more on that choice below):
+# so each component of the wanted step is **divided by its σ**. At ε = 0.01, in the $XZ$ plane:
 
 # %%
 J, plane = planar_jacobian(model, data, near_straight_q(eps))
@@ -117,15 +108,13 @@ dq_svd = sum((U[:, i] @ dx_xz) / s[i] * Vt[i] for i in range(len(s)))
 print(f"sum over directions: |dq| = {np.linalg.norm(dq_svd):.3f} rad; np.linalg.pinv gives {np.linalg.norm(pinv_step(J, dx_xz)):.3f} rad")
 
 # %% [markdown]
-# The weak direction $u_2$ is (almost exactly) $\pm Z$: straight out along the arm. Almost all of the
-# 1 cm lies along it, and it is divided by a σ of about a millimetre per radian. The joint
-# combination $v_2$ that would produce it bends the links against each other.
+# The weak direction $u_2$ is almost exactly $Z$, out along the arm; nearly all of the 1 cm
+# lies along it and is divided by a σ of about a millimetre per radian.
 #
 # ## Which singular value is "σ_min"?
 #
-# MuJoCo hands us a 3x3 position Jacobian. Its third singular value is **zero in every pose** (to rounding),
-# not because the arm is singular but because its $y$-row is zero by construction: a planar arm
-# cannot move out of its plane, and that is not news. Two very different poses:
+# MuJoCo hands us a 3x3 position Jacobian. Its third singular value is **zero in every pose**,
+# not because the arm is singular but because its $y$-row is zero by construction:
 
 # %%
 for q in ([0.3, 0.4, -0.5], near_straight_q(0.01)):
@@ -134,12 +123,9 @@ for q in ([0.3, 0.4, -0.5], near_straight_q(0.01)):
     print(f"q = {np.round(q, 3)}: singular values of the 3x3 J_pos = {np.round(singular_values(J_pos), 6)}")
 
 # %% [markdown]
-# So the chapter's code prints `sv[1]`, the second of three, and so does this book, but by name:
-# the smallest singular value of the **2x3 $XZ$ Jacobian**. The plane is read from the model
-# (every hinge axis parallel to world $Y$ means the $y$-row is structurally zero), not guessed from
-# a small number. Asking `sigma_min` about the 3x3 matrix without saying so is an error, because
-# the answer would be 0 for every pose. The chapter's own check `sigma.min() < 1e-4` on the 3x3
-# matrix would warn in every pose for the same reason.
+# So σ_min is the smallest singular value of the **2x3 $XZ$ Jacobian** (σ_2 of the 3x3; the
+# source chapter's code prints `sv[1]` for this reason). The plane is read from the joint axes,
+# and `sigma_min` refuses a matrix with a zero row unless told the plane:
 
 # %%
 print("motion plane read from the joint axes:", motion_plane(model, data, joints))
@@ -152,50 +138,61 @@ print(f"sigma_min(J_pos, plane='xz') = {sigma_min(J_pos, 'xz'):.5f} m/rad (= sig
 # %% [markdown]
 # ## Damped least squares
 #
-# Damped least squares (阻尼最小二乘) does not insist on the exact step. It minimises the tracking
-# error and the joint motion together,
+# Damped least squares does not insist on the exact step. It minimises the tracking error and
+# the joint motion together,
 #
 # $$\Delta q = \arg\min_{\Delta q}\; \lVert J \Delta q - \Delta x \rVert^2 + \lambda^2 \lVert \Delta q \rVert^2
 # \quad\Longrightarrow\quad \Delta q = J^\mathsf{T} (J J^\mathsf{T} + \lambda^2 I)^{-1} \Delta x ,$$
 #
-# where the damping λ has the units of σ (m/rad here). $J J^\mathsf{T} + \lambda^2 I$ is symmetric
-# positive definite for every λ > 0, so the step always exists, also at an exact singularity.
-# `dls_step` computes it with a linear solve, never an explicit inverse. In the SVD picture DLS
-# replaces each $1/\sigma_i$ by
+# with the damping λ in the units of σ (m/rad). For λ > 0 the step exists everywhere, also at
+# a singularity. In the SVD picture DLS replaces each $1/\sigma_i$ by
 #
 # $$\frac{\sigma_i}{\sigma_i^2 + \lambda^2} \;\approx\; \begin{cases} 1/\sigma_i & \sigma_i \gg \lambda \text{ (like pinv)}\\ \sigma_i/\lambda^2 \to 0 & \sigma_i \ll \lambda \text{ (switched off)}\end{cases}$$
 #
+# ## Write it yourself: the pinv step and the DLS step
+#
+# Below, the pinv step is written from the SVD (divide each $u_i \cdot \Delta x$ by $\sigma_i$)
+# and the DLS step as the formula, with a linear solve. `compare_steps` runs them next to the
+# library's `pinv_step` and `dls_step` on 140 Jacobians, random ones with σ_min/σ_max down to
+# $10^{-3}$ and the 3-link arm towards straight. Change `lam**2` to `lam` and run the cell
+# again: the check shows where they differ. The sweep plot below uses these two functions.
+
+# %%
+from armbook.exercises.ch07_singularities import compare_steps
+
+
+def my_pinv_step(J, dx):
+    """dq = J+ dx = sum_i (u_i . dx / sigma_i) v_i (rad)."""
+    U, sigma, Vt = np.linalg.svd(J, full_matrices=False)
+    dq_pinv = Vt.T @ ((U.T @ dx) / sigma)
+    return dq_pinv
+
+
+def my_dls_step(J, dx, lam):
+    """dq = J^T (J J^T + lam^2 I)^-1 dx (rad)."""
+    JJt_damped = J @ J.T + lam**2 * np.eye(J.shape[0])
+    dq_dls = J.T @ np.linalg.solve(JJt_damped, dx)
+    return dq_dls
+
+
+print(compare_steps(my_pinv_step, my_dls_step))
+
+# %% [markdown]
+# (This `my_pinv_step` divides by σ = 0 at an exact singularity; `np.linalg.pinv` drops such
+# directions, see the deep dive on `rcond`.)
+#
 # ## The sweep: pinv explodes, DLS stays calm
 #
-# The chapter's experiment: bring the 3-link arm towards straight, $q = (\varepsilon, -\varepsilon, \varepsilon/2)$,
-# and ask each time for $\Delta x = (0, 0, 0.01)$ m, a centimetre further out, with λ = 0.02.
-# The table is printed with the digits of the chapter's code:
+# The source chapter's experiment: towards straight, ask each time for
+# $\Delta x = (0, 0, 0.01)$ m, a centimetre further out, with λ = 0.02:
 
 # %%
 rows = planar_sweep(model, data, SWEEP_EPS, dx=SWEEP_DX, lam=SWEEP_LAMBDA)
 print(format_sweep_table(rows))
 
 # %% [markdown]
-# The chapter's text table rounds the same values further (2.63, 26.3, 78.9 rad for pinv; 0.205,
-# 0.226, 0.092, 0.032, 0.010, 0.003 rad for DLS): they all agree. What the big numbers mean
-# in turns, and how the norm is shared among the three joints:
-
-# %%
-for r in rows:
-    if r.eps in (0.01, 0.001):
-        set_q(model, data, joints, near_straight_q(r.eps))
-        J_pos, _ = site_jacobian(model, data, "tip", joints)
-        largest = np.abs(pinv_step(J_pos, dx)).max()
-        print(f"eps = {r.eps}: |dq| pinv = {r.dq_pinv:.3f} rad = {r.dq_pinv_deg:.0f} deg = {r.pinv_turns:.2f} turns; "
-              f"the largest single joint moves {largest:.3f} rad ({math.degrees(largest):.0f} deg)")
-
-# %% [markdown]
-# So at ε = 0.01 the pinv step is 452° as a vector norm, about 1.26 turns (the chapter calls it
-# "one and a half turns", which overstates it), and at ε = 0.001 it is 12.55 turns (the chapter says "≈ 12").
-# No joint could follow such a command; a real controller would saturate or the arm would jerk.
-#
-# DLS is calm, but not free: it delivers only part of the requested centimetre. How much of it,
-# as the arm straightens:
+# At ε = 0.01 the pinv step is 452°, more than a full turn. DLS is calm, but not free: it
+# delivers only part of the centimetre.
 
 # %%
 for r in rows:
@@ -206,10 +203,47 @@ for r in rows:
           f"({100 * reached / dx[2]:5.1f} %)")
 
 # %% [markdown]
-# That is the trade. Along a direction the arm can barely produce, DLS mostly declines to move,
-# and the residual is left for the next iteration (or for the planner to notice that the
-# target is at the edge of the workspace). Far from the singularity it behaves like pinv.
+# That is the trade: along a direction the arm can barely produce, DLS mostly declines to move
+# and leaves the residual for the next iteration. Far from the singularity it behaves like pinv.
 #
+# ## Exercise 7.1: the pinv step at ε = 0.005
+#
+# This is exercise 4 of the source chapter: how large does the pinv step get near straight?
+# At **ε = 0.005 rad**, for $\Delta x = (0, 0, 0.01)$ m, compute (1) σ_min in m/rad, (2)
+# $\lVert \Delta q \rVert$ with pinv and (3) with DLS, λ = 0.02 (rad, 1 % tolerance). The cell
+# holds a first attempt with two classic mistakes; change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Which of the three singular values of the 3x3 `J_pos` is zero in every pose? And look at the
+# damping term: the formula adds λ², not λ.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# my_sigma_min = sigma_min(J_pos, "xz")          # = np.linalg.svd(J_pos, compute_uv=False)[1]
+# my_dq_pinv = np.linalg.norm(np.linalg.pinv(J_pos) @ dx)
+# my_dq_dls = np.linalg.norm(J_pos.T @ np.linalg.solve(J_pos @ J_pos.T + lam**2 * np.eye(3), dx))
+# ```
+#
+# Half the ε of the table's 0.01 row halves σ_min and doubles the pinv step.
+#
+# </details>
+
+# %%
+from armbook.exercises.ch07_singularities import check_exercise_7_1
+
+set_q(model, data, joints, near_straight_q(0.005))
+J_pos, _ = site_jacobian(model, data, "tip", joints)
+lam = 0.02
+my_sigma_min = np.linalg.svd(J_pos, compute_uv=False).min()
+my_dq_pinv = np.linalg.norm(np.linalg.pinv(J_pos) @ dx)
+my_dq_dls = np.linalg.norm(J_pos.T @ np.linalg.solve(J_pos @ J_pos.T + lam * np.eye(3), dx))
+print(check_exercise_7_1(my_sigma_min, my_dq_pinv, my_dq_dls))
+
+# %% [markdown]
 # ## The two gain curves
 #
 # For a step of size $|\Delta x|$ along one singular direction, the two methods give
@@ -217,9 +251,8 @@ for r in rows:
 # $$\lVert \Delta q \rVert_{pinv} = \frac{|\Delta x|}{\sigma}, \qquad
 # \lVert \Delta q \rVert_{DLS} = \frac{\sigma\,|\Delta x|}{\sigma^2 + \lambda^2} .$$
 #
-# The DLS curve has a maximum: $\frac{d}{d\sigma} \frac{\sigma}{\sigma^2+\lambda^2} = \frac{\lambda^2-\sigma^2}{(\sigma^2+\lambda^2)^2} = 0$
-# at $\sigma = \lambda$, where the step is $|\Delta x| / (2\lambda)$. **However close to singular the arm is,
-# a DLS step is never larger than that.** For the sweep's numbers:
+# Since $\frac{d}{d\sigma} \frac{\sigma}{\sigma^2+\lambda^2} = \frac{\lambda^2-\sigma^2}{(\sigma^2+\lambda^2)^2}$,
+# the DLS curve peaks at $\sigma = \lambda$ with $|\Delta x| / (2\lambda)$: **a DLS step is never larger.**
 
 # %%
 sigma_star, dq_max = dls_gain_max(SWEEP_LAMBDA, np.linalg.norm(dx))
@@ -228,41 +261,59 @@ print(f"lambda = {SWEEP_LAMBDA}: the DLS step peaks at sigma = {sigma_star} m/ra
 print(f"largest DLS step in the table: {max(r.dq_dls for r in rows):.4f} rad")
 
 # %% [markdown]
-# Now the same over a fine sweep, 200 values of ε log-spaced from $10^{-4}$ to 1, measured
-# with the real Jacobians and compared with the formulas. In the formulas $|\Delta x|$ must be
-# the component of the step along the lost direction, $|u_{min} \cdot \Delta x|$; using the whole
-# 1 cm is noticeably off where σ_min is largest, because part of $\Delta x$ then lies along $u_1$:
+# Over 200 values of ε, measured with **your** `my_pinv_step` and `my_dls_step` (thick) and
+# from the formulas (dashed):
 
 # %%
 from armbook.demos.singularity import SweepCurves
-from armbook.singularity import dls_gain, pinv_gain
 
-curves = SweepCurves(model, data, np.geomspace(1e-4, 1.0, 200), dx=SWEEP_DX, lam=SWEEP_LAMBDA)
-rel = lambda measured, analytic: np.max(np.abs(measured - analytic) / measured)  # noqa: E731
-print(f"{len(curves.sigma)} poses, sigma_min from {curves.sigma.min():.2e} to {curves.sigma.max():.3f} m/rad")
-print(f"worst relative difference, measured vs analytic with |u_min . dx|: "
-      f"pinv {rel(curves.pinv, pinv_gain(curves.sigma, curves.dx_lost)):.1e}, "
-      f"DLS {rel(curves.dls, dls_gain(curves.sigma, SWEEP_LAMBDA, curves.dx_lost)):.1e}")
-print(f"the same with the whole |dx| = 0.01 m: "
-      f"pinv {rel(curves.pinv, pinv_gain(curves.sigma, 0.01)):.1e}, "
-      f"DLS {rel(curves.dls, dls_gain(curves.sigma, SWEEP_LAMBDA, 0.01)):.1e}")
+curves = SweepCurves(model, data, np.geomspace(1e-4, 1.0, 200), dx=SWEEP_DX, lam=SWEEP_LAMBDA,
+                     pinv=my_pinv_step, dls=my_dls_step)
+print(f"{len(curves.sigma)} poses, sigma_min from {curves.sigma.min():.2e} to {curves.sigma.max():.3f} m/rad; "
+      f"largest DLS step {curves.dls.max():.4f} rad")
 curves.view
 
 # %% [markdown]
-# On log-log axes the pinv step is a straight line of slope −1: ten times closer to singular,
-# ten times larger. The DLS step rises with slope +1 while σ < λ, peaks at the star (σ = λ,
-# dotted line), and joins the pinv line once σ ≫ λ. The measured curves (thick) and the
-# formulas (dashed) lie on top of each other.
+# The pinv step is a line of slope −1; the DLS step rises with slope +1 while σ < λ, peaks at
+# the star (σ = λ) and joins the pinv line once σ ≫ λ.
 #
+# ## Exercise 7.2: a damping that caps the step
+#
+# A controller sends tool steps of 5 mm, and no joint step may ever exceed 2°, however close to
+# singular the arm comes. What is the **smallest** λ (m/rad) that guarantees it? Change the
+# placeholder and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# The largest DLS step over all σ is $|\Delta x|/(2\lambda)$, in radians. Set it equal to the cap.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# $\lambda = |\Delta x| / (2\,\Delta q_{max}) = 0.005 / (2 \cdot 0.0349) \approx 0.0716$ m/rad:
+#
+# ```python
+# my_lam = 0.005 / (2 * math.radians(2.0))
+# ```
+#
+# A larger λ also keeps the cap, but damps more than needed; the source chapter's usual range
+# is 0.01 to 0.1.
+#
+# </details>
+
+# %%
+from armbook.exercises.ch07_singularities import check_exercise_7_2
+
+my_lam = 0.005 / (2 * 2.0)
+print(check_exercise_7_2(my_lam))
+
+# %% [markdown]
 # ## Live demo: move ε and λ
 #
-# Drag ε (log scale) towards $10^{-4}$ and watch the two dots run apart along their curves.
-# The view shows the arm, the requested 1 cm step (black arrow, drawn ten times longer) and
-# the pose that one full step would command: red for pinv, blue for DLS. Change λ and the blue
-# curve, the star and the dotted line move: a larger λ is calmer everywhere but starts
-# refusing motion earlier (further from the singularity). In the exported HTML the two
-# scrubbers below do the same without Python: ε from 1 to $10^{-4}$ at λ = 0.02, and λ from
-# 0.005 to 0.1 at ε = 0.01.
+# Drag ε towards $10^{-4}$ and watch the two dots run apart. The view shows the requested 1 cm
+# step (black arrow, ten times longer) and the pose one full step would command: red pinv,
+# blue DLS. A larger λ is calmer but refuses motion further from the singularity.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -276,18 +327,81 @@ sweep.offline("lam", np.linspace(0.005, 0.1, 20), title="Change the damping λ a
 sweep
 
 # %% [markdown]
-# (A note for demo authors: `Demo.offline` checks scrubber values against a control's `min`
-# and `max`, and for an `ipywidgets.FloatLogSlider` those are exponents, $-4$ and $0$ here, so
-# ε = 0.01 would be rejected. The demo hands `Demo.offline` a small wrapper whose range is in
-# ε itself.)
+# ## Switching to DLS, and damping that adapts to σ_min
 #
+# A fixed λ costs accuracy also far from any singularity, where pinv would be exact. Two
+# remedies use σ_min:
+#
+# * **switch** (`switched_step`): pinv while σ_min ≥ σ₀, DLS below. The step jumps at σ₀.
+# * **adapt** (`adaptive_damping`): no damping above σ₀, and below it a damping that grows
+#   smoothly as σ_min falls (the σ_min form of Nakamura and Hanafusa's rule, 1986, as in
+#   Chiaverini, Siciliano and Egeland, 1994):
+#
+# $$\lambda^2 = \begin{cases}\lambda_{max}^2 \left(1 - (\sigma_{min}/\sigma_0)^2\right) & \sigma_{min} < \sigma_0\\ 0 & \text{otherwise.}\end{cases}$$
+#
+# With σ₀ = 0.04 and λ_max = 0.02 m/rad on the sweep (plus ε = 1 and 0.5), the step size and
+# the linear task error $\lVert J\Delta q - \Delta x \rVert$:
+
+# %%
+print("the rule's lambda at sigma_min = 0, 0.02, 0.04 m/rad:",
+      ", ".join(f"{adaptive_damping(s, ADAPTIVE_THRESHOLD, SWEEP_LAMBDA):.4f}" for s in (0.0, 0.02, 0.04)), "m/rad")
+strategies = strategy_sweep(model, data, lam=SWEEP_LAMBDA, threshold=ADAPTIVE_THRESHOLD, lam_max=SWEEP_LAMBDA)
+print(format_strategy_table(strategies))
+print(f"pinv's task error is at most {max(r.error['pinv'] for r in strategies):.1e} m in every row")
+steppers = {"pinv": lambda J: pinv_step(J, dx_xz), "fixed DLS": lambda J: dls_step(J, dx_xz, SWEEP_LAMBDA),
+            "switch": lambda J: switched_step(J, dx_xz, ADAPTIVE_THRESHOLD, SWEEP_LAMBDA),
+            "adaptive": lambda J: adaptive_dls_step(J, dx_xz, ADAPTIVE_THRESHOLD, SWEEP_LAMBDA)}
+print(f"over the {len(curves.J)} poses of the sweep plot (neighbours 5 % apart in eps):")
+for name, step in steppers.items():
+    norms = np.array([np.linalg.norm(step(J)) for J in curves.J])
+    print(f"  {name:>9}: largest |dq| {norms.max():7.3f} rad; largest change between neighbouring poses "
+          f"{100 * np.max(np.abs(np.diff(norms)) / norms[1:]):3.0f} %")
+
+# %% [markdown]
+# Above σ₀ (ε = 1 and 0.5) the adaptive step *is* the pinv step, while the fixed λ gives up
+# 0.243 and 0.904 mm; for ε ≤ 0.01 both damped steps are the same. The hard switch jumps by
+# 16 % between neighbouring poses (the smooth ones by 5 %); the adaptive step's largest size,
+# 0.288 rad, stays near fixed DLS's 0.249 rad. Adapting costs one SVD per step.
+#
+# ## Exercise 7.3: the adaptive λ at ε = 0.2
+#
+# At ε = 0.2 rad, with σ₀ = 0.04 and λ_max = 0.02 m/rad: what λ does the rule give, and how
+# large ($\lVert \Delta q \rVert$, rad) is the adaptive step for $\Delta x = (0, 0, 0.01)$ m?
+# Change the first attempt and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# σ_min is the in-plane one (`planar_jacobian`). The rule gives λ², not λ. Then take the DLS step
+# with that λ.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# J, _ = planar_jacobian(model, data, near_straight_q(0.2))
+# s = singular_values(J)[-1]                                # 0.0253 m/rad, below sigma_0
+# my_lam = 0.02 * math.sqrt(1 - (s / 0.04) ** 2)            # = adaptive_damping(s, 0.04, 0.02)
+# my_dq = np.linalg.norm(dls_step(J, dx_xz, my_lam))
+# ```
+#
+# </details>
+
+# %%
+from armbook.exercises.ch07_singularities import check_exercise_7_3
+
+J, _ = planar_jacobian(model, data, near_straight_q(0.2))
+s = singular_values(J)[-1]
+my_lam = 0.02**2 * (1 - (s / 0.04) ** 2)
+my_dq = np.linalg.norm(dls_step(J, dx_xz, 0.02))
+print(check_exercise_7_3(my_lam, my_dq))
+
+# %% [markdown]
 # ## Exactly singular is quieter than nearly singular
 #
-# At ε = 0 the arm is straight and σ_2 is exactly zero. The pseudo-inverse then does something
-# that looks like a mercy: it returns **no** motion along the lost direction. The reason is a
-# convention of the SVD-based pseudo-inverse: $1/\sigma_i$ is replaced by 0 whenever
-# $\sigma_i \le \text{rcond} \cdot \sigma_{max}$ (numpy's default rcond is $10^{-15}$). A hair
-# away from straight, σ_2 is tiny but above the cut-off, and the step is astronomically large:
+# At ε = 0, σ_2 is exactly zero and `np.linalg.pinv` returns **no** motion along the lost
+# direction: it treats every $\sigma_i \le \text{rcond} \cdot \sigma_{max}$ as zero. A hair away,
+# σ_2 is above that cut-off, and the step is astronomically large:
 
 # %%
 for e in (0.0, 1e-12, 1e-9, 1e-6):
@@ -296,10 +410,213 @@ for e in (0.0, 1e-12, 1e-9, 1e-6):
           f"{np.linalg.norm(pinv_step(J, dx_xz)):.3g} rad, DLS = {np.linalg.norm(dls_step(J, dx_xz, SWEEP_LAMBDA)):.2g} rad")
 
 # %% [markdown]
-# Exactly singular, nothing happens (the target direction is unreachable, and pinv gives up on
-# it). Nearly singular, pinv commands close to $10^{11}$ rad for a centimetre. A real arm is never
-# *exactly* anywhere: sensor noise and rounding keep it "nearly", which is why the chapter
-# calls near-singularity the dangerous case.
+# Nearly singular, pinv commands close to $10^{11}$ rad for a centimetre. A real arm is never
+# *exactly* singular, noise keeps it "nearly": the dangerous case.
+#
+# ## Three singularities of the 6-axis arm
+#
+# The 6-axis arm (`models/arm6.xml`) has the three classic singularities of an arm with a
+# spherical wrist; a zero singular value of its 6x6 $[J_{pos}; J_{rot}]$ is a lost **twist**.
+#
+# * **Boundary (边界奇异):** upper arm and forearm in line. *Not* $J_3 = 0$: the wrist centre
+#   sits at $(-0.28, 0, 0.03)$ m from the elbow axis, so they line up at $J_3 = \operatorname{atan2}(0.28, 0.03)$.
+# * **Wrist (腕部奇异):** $J_5 = 0$: the $J_4$ and $J_6$ axes coincide.
+# * **Shoulder (肩部奇异):** the wrist centre on the $J_1$ axis, which then spins it in place.
+#
+# The poses come from the arm's geometry (see the deep dive). The six singular values at each,
+# and σ_min as one joint moves away:
+
+# %%
+from armbook.studies.ch07_singularities import arm6_sigma, arm6_singular_poses
+
+arm, arm_data = load("arm6")
+arm_joints = path_joints(arm, "end_effector")  # j1..j6
+
+poses = arm6_singular_poses(arm)
+for kind, pose in poses.items():
+    sigma = arm6_sigma(arm, arm_data, pose.q)
+    wc = arm_data.xpos[arm.body("link4").id].copy()
+    away = []
+    for offset_deg in (1.0, 5.0, 10.0):
+        q = pose.q.copy()
+        q[pose.joint] += math.radians(offset_deg)
+        away.append(f"{offset_deg:g} deg: {arm6_sigma(arm, arm_data, q)[-1]:.4f}")
+    print(f"{kind:>8}: q = {np.round(np.degrees(pose.q), 2)} deg")
+    print(f"          {pose.why}; wrist centre {np.round(wc, 4) + 0.0} m")
+    print(f"          sigma = {np.array2string(sigma, precision=3, suppress_small=True)}, "
+          f"sigma_min below 1e-15: {sigma[-1] < 1e-15}")
+    print(f"          moving j{pose.joint + 1} away -> sigma_min at {', '.join(away)}")
+
+# %% [markdown]
+# σ_6 is zero to rounding and grows roughly in proportion to the distance from the pose; the
+# other five change gently. A singularity costs one direction.
+#
+# ## Live demos: drive the arm through each singularity
+#
+# The slider turns one joint through the singular pose. The plot shows the six singular
+# values, σ_6 in red; the view draws the lost twist at the TCP (red: linear part, blue: axis of
+# the angular part). The readout prints it, $u_{min}$, and $v_{min}$, the joint motion that does nothing.
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# why: a live widget (nbval cannot compare widget views)
+from armbook.demos.singularity import arm6_singularity_explorer
+
+boundary_demo = arm6_singularity_explorer("boundary")
+boundary_demo.offline("offset", np.linspace(-20, 20, 17), title="Boundary: move J3 through the outstretched pose")
+boundary_demo
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# why: a live widget (nbval cannot compare widget views)
+wrist_demo = arm6_singularity_explorer("wrist")
+wrist_demo.offline("offset", np.linspace(-20, 20, 17), title="Wrist: move J5 through 0 (J4 and J6 aligned)")
+wrist_demo
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# why: a live widget (nbval cannot compare widget views)
+shoulder_demo = arm6_singularity_explorer("shoulder")
+shoulder_demo.offline("offset", np.linspace(-20, 20, 17), title="Shoulder: move J2 so the wrist centre crosses the J1 axis")
+shoulder_demo
+
+
+# %% [markdown]
+# ## Exercise 7.4: name the singularity
+#
+# The first cell below lists five arm6 poses: for each, is it a `"boundary"`, `"wrist"` or
+# `"shoulder"` singularity, or `"none"`? Compute what you need there; the second cell holds a
+# first attempt that judges by the joint values alone. Change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# `arm6_sigma(arm, arm_data, q)[-1]` tells singular from not. Then: is $J_5 = 0$? Is the forearm
+# in line with the upper arm ($J_3 \approx 83.9°$, not 0)? Is the wrist centre (body `link4`,
+# `arm_data.xpos`) on the $J_1$ axis, the vertical line through the base?
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# `["none", "shoulder", "wrist", "boundary", "none"]`. Pose 1 has $J_3 = 0$, which for this arm is
+# not outstretched; pose 2 has its wrist centre on the $J_1$ axis (whatever $J_1$ is); pose 5 has
+# $J_4 = J_6 = 0$, which is not the wrist singularity ($J_5 = 0$ is).
+#
+# </details>
+
+# %%
+from armbook.exercises.ch07_singularities import check_exercise_7_4, exercise_7_4_poses
+
+for k, (q, _) in enumerate(exercise_7_4_poses(), 1):
+    print(f"pose {k}: q = {np.round(np.degrees(q), 2) + 0.0} deg")
+
+# %%
+my_kinds = ["boundary", "none", "wrist", "boundary", "wrist"]
+print(check_exercise_7_4(my_kinds))
+
+# %% [markdown]
+# ## When things go wrong
+#
+# | Symptom | Likely cause | What to do |
+# |---|---|---|
+# | Joints are told to turn by whole turns | plain pseudo-inverse near a singularity | DLS (λ ≈ 0.02 m/rad here) |
+# | A σ_min check warns in every pose of a planar arm | the 3x3 $J_{pos}$ has a zero row | `sigma_min(J, plane="xz")` |
+# | DLS stops short of the target | the target is at the workspace boundary | check reachability first |
+# | DLS is a little off far from singularities | a fixed λ damps every direction | `adaptive_damping` |
+# | `det(J Jᵀ) ≈ 0` is hard to threshold | it is the product of all $\sigma_i^2$ and has units | test σ_min or σ_min/σ_max |
+#
+# ## Check yourself
+#
+# 1. Why is the third singular value of the planar arm's 3x3 position Jacobian always 0, and why
+#    does that not mean the arm is always singular?
+# 2. At σ = λ/10, is the DLS step larger or smaller than at σ = λ? And at σ = 10λ?
+# 3. What is the largest joint step DLS with λ = 0.05 m/rad can command for a 1 cm tool step?
+# 4. At the exact singularity `np.linalg.pinv` returns no motion along the lost direction. Why is
+#    that no comfort in practice?
+# 5. What does adaptive damping do at σ_min ≥ σ₀, and why is that better than a fixed λ there?
+# 6. Which joint combination does nothing at the wrist singularity of a spherical wrist?
+#
+# <details><summary>Answers</summary>
+#
+# 1. All hinges turn about $Y$, so no joint can move the tip along $Y$: the $y$-row is zero by
+#    construction. Singularity is about losing a direction *within* the plane, so σ_min is the
+#    smallest singular value of the 2x3 $XZ$ Jacobian (σ_2 of the 3x3).
+# 2. Smaller in both cases: $\sigma/(\sigma^2+\lambda^2)$ peaks at σ = λ. At λ/10 and at 10λ it is
+#    $\frac{10}{101\lambda}$, about a fifth of the peak $\frac{1}{2\lambda}$.
+# 3. $|\Delta x|/(2\lambda) = 0.01/0.1 = 0.1$ rad.
+# 4. A real arm is never exactly singular; a hair away, σ is tiny but above the rcond cut-off and
+#    the step is enormous. The cut-off also makes the command jump as σ crosses it.
+# 5. It uses λ = 0, the exact pinv step: no task error where the arm is well conditioned, and
+#    damping only inside the singular region.
+# 6. $J_4$ and $J_6$ turning by equal and opposite angles (their axes coincide at $J_5 = 0$).
+#
+# </details>
+#
+# ## Summary
+#
+# * At a singularity some σ_i is 0; near it, that direction needs joint motion of order 1/σ_i.
+# * The pseudo-inverse divides each component by its σ and explodes nearly singular, the dangerous case.
+# * For a planar arm, σ_min is the smallest singular value of the in-plane rows.
+# * DLS, $\Delta q = J^\mathsf{T}(JJ^\mathsf{T} + \lambda^2 I)^{-1}\Delta x$, replaces 1/σ by σ/(σ²+λ²):
+#   exact far from singularities, switched off close to them, never above $|\Delta x|/(2\lambda)$.
+# * Damping adapted to σ_min is exact outside σ_min < σ₀ and grows smoothly inside; a hard switch jumps.
+# * A spherical-wrist arm has boundary (outstretched), wrist ($J_5 = 0$) and shoulder (wrist
+#   centre on the $J_1$ axis) singularities.
+
+# %% [markdown]
+# ## Deep dive: the sweep's numbers, checked
+#
+# *The source chapter's figures against this book's, and the measured steps against the gain
+# formulas; the rest of the book does not depend on it.*
+#
+# The source chapter's table rounds the sweep further (2.63, 26.3, 78.9 rad for pinv; 0.205,
+# 0.226, 0.092, 0.032, 0.010, 0.003 rad for DLS): the values agree. In turns, and per joint:
+
+# %%
+for r in rows:
+    if r.eps in (0.01, 0.001):
+        set_q(model, data, joints, near_straight_q(r.eps))
+        J_pos, _ = site_jacobian(model, data, "tip", joints)
+        largest = np.abs(pinv_step(J_pos, dx)).max()
+        print(f"eps = {r.eps}: |dq| pinv = {r.dq_pinv:.3f} rad = {r.dq_pinv_deg:.0f} deg = {r.pinv_turns:.2f} turns; "
+              f"the largest single joint moves {largest:.3f} rad ({math.degrees(largest):.0f} deg)")
+
+# %% [markdown]
+# At ε = 0.01 the pinv step is 1.26 turns as a vector norm (the source chapter says "one and a
+# half turns", which overstates it), and at ε = 0.001 it is 12.55 turns (it says "≈ 12").
+#
+# Its exercise is worded for the **2-link** arm, but its answers (σ ≈ 0.0013, 7.89 rad) are
+# those of the 3-link arm at ε = 0.01. The 2-link arm (`planar_2link.xml`, links 0.3 and
+# 0.25 m) gives similar but different figures:
+
+# %%
+arm2, data2 = load("planar_2link")
+for q in ([0.01, -0.01], [0.01, 0.0]):
+    J2, _ = planar_jacobian(arm2, data2, q)
+    print(f"2-link at q = {q}: sigma_min = {singular_values(J2)[-1]:.5f} m/rad, |dq| pinv = "
+          f"{np.linalg.norm(pinv_step(J2, dx_xz)):.3f} rad, DLS = {np.linalg.norm(dls_step(J2, dx_xz, 0.02)):.4f} rad")
+
+# %% [markdown]
+# The gain formulas hold for the component of Δx along the lost direction, $|u_{min} \cdot \Delta x|$;
+# using the whole 1 cm is noticeably off where σ_min is largest, because part of Δx then lies
+# along $u_1$. On the sweep plot's 200 poses:
+
+# %%
+from armbook.singularity import dls_gain, pinv_gain
+
+rel = lambda measured, analytic: np.max(np.abs(measured - analytic) / measured)  # noqa: E731
+print(f"worst relative difference, measured vs analytic with |u_min . dx|: "
+      f"pinv {rel(curves.pinv, pinv_gain(curves.sigma, curves.dx_lost)):.1e}, "
+      f"DLS {rel(curves.dls, dls_gain(curves.sigma, SWEEP_LAMBDA, curves.dx_lost)):.1e}")
+print(f"the same with the whole |dx| = 0.01 m: "
+      f"pinv {rel(curves.pinv, pinv_gain(curves.sigma, 0.01)):.1e}, "
+      f"DLS {rel(curves.dls, dls_gain(curves.sigma, SWEEP_LAMBDA, 0.01)):.1e}")
+
+# %% [markdown]
+# ## Deep dive: the rcond cut-off
+#
+# *What `rcond` in `np.linalg.pinv` does near a singularity, and why it is no substitute for
+# damping; the rest of the book does not depend on it.*
 #
 # A larger `rcond` moves the cut-off. Below, $\lVert\Delta q\rVert_{pinv}$ against ε for
 # several values: each curve follows the $1/\sigma$ line until $\sigma_{min}$ falls below
@@ -329,29 +646,24 @@ ax.legend(fontsize=7, loc="upper right")
 rcond_plot
 
 # %% [markdown]
-# Two lessons. First, `rcond` does cap the pinv step, roughly at $|\Delta x| / (\text{rcond}\cdot\sigma_{max})$,
-# but by switching a direction off abruptly: an arbitrarily small pose change across the cut-off flips the
-# command from "large" to "nothing", which is a jerk of its own. Second, DLS (dashed) needs no cut-off:
-# its gain goes smoothly to zero, and it never exceeds the peak computed above.
+# `rcond` does cap the pinv step, roughly at $|\Delta x| / (\text{rcond}\cdot\sigma_{max})$, but by
+# switching a direction off abruptly: an arbitrarily small pose change across the cut-off flips the
+# command from "large" to "nothing", a jerk of its own. DLS (dashed) needs no cut-off: its gain
+# goes smoothly to zero and never exceeds $|\Delta x|/(2\lambda)$.
 #
-# ## Three singularities of the 6-axis arm
+# ## Deep dive: arm6's singular poses from its geometry
 #
-# The 6-axis arm (`models/arm6.xml`) has the three classic singular configurations of an
-# industrial arm with a spherical wrist. For the full 6x6 Jacobian $[J_{pos}; J_{rot}]$ of the
-# `end_effector` site (m/rad and rad/rad in one matrix) a zero singular value means a lost
-# direction of the tool's **twist**, which mixes translation and rotation.
+# *How the three singular poses are computed, and what exactly is lost at each; the rest of the
+# book does not depend on it.*
 #
-# **Boundary (outstretched, 边界奇异).** The upper arm and the forearm in line. "In line" is
-# not $J_3 = 0$: the wrist centre sits at $(-0.28, 0, 0.03)$ m from the elbow axis, so at $J_3 = 0$ the
-# forearm is almost perpendicular to the upper arm. The angle of each link, measured from $+Z$
-# towards $+X$ as a hinge about $+Y$ turns it, is read from the model:
+# The angle of each link, measured from $+Z$ towards $+X$ as a hinge about $+Y$ turns it, is
+# read from the model:
 
 # %%
 from armbook.singularity import shift_reference, twist_jacobian
-from armbook.studies.ch07_singularities import arm6_sigma, arm6_singular_poses, arm_plane_geometry
+from armbook.studies.ch07_singularities import arm_plane_geometry
 
-arm, arm_data = load("arm6")
-arm_joints = path_joints(arm, "end_effector")  # j1..j6
+geometry = arm_plane_geometry(arm)
 geometry = arm_plane_geometry(arm)
 j3_range = [math.degrees(v) for v in (arm_joints[2].lower, arm_joints[2].upper)]
 print(f"upper arm J2 -> J3: {geometry.upper_length:.3f} m at {math.degrees(geometry.upper_angle):.2f} deg")
@@ -364,42 +676,11 @@ reach = [np.linalg.norm(geometry.wrist_centre_xz(0.0, j3)) for j3 in j3_scan]
 print(f"check: the wrist centre is farthest from the shoulder ({max(reach):.4f} m = "
       f"{geometry.upper_length:.3f} + {geometry.fore_length:.4f}) at J3 = {math.degrees(j3_scan[np.argmax(reach)]):.2f} deg")
 
+
 # %% [markdown]
 # So the outstretched pose is $J_3 = \operatorname{atan2}(0.28, 0.03) \approx 83.9°$, and the folded
-# boundary singularity lies outside the elbow's range: this arm cannot fold its forearm onto its
-# upper arm.
-#
-# **Wrist (腕部奇异).** $J_5 = 0$: the $J_4$ and $J_6$ axes are the same line, and turning
-# one forward and the other back does nothing.
-#
-# **Shoulder (肩部奇异).** The wrist centre on the $J_1$ axis. Then $J_1$ spins the wrist centre
-# in place. Such a pose is found by solving $L_u \sin(J_2 + \alpha_u) + L_f \sin(J_2 + J_3 + \alpha_f) = 0$
-# for $J_3$ at a chosen $J_2$ (0.6 rad here), inside the joint limits.
-#
-# Each pose is also kept clear of the other two (the boundary pose leans forward so that its
-# wrist centre is off the $J_1$ axis, and all three keep $J_5 \ne 0$ except the wrist one). The
-# six singular values at each pose, and how σ_min grows as one joint moves away:
-
-# %%
-poses = arm6_singular_poses(arm)
-for kind, pose in poses.items():
-    sigma = arm6_sigma(arm, arm_data, pose.q)
-    wc = arm_data.xpos[arm.body("link4").id].copy()
-    away = []
-    for offset_deg in (1.0, 5.0, 10.0):
-        q = pose.q.copy()
-        q[pose.joint] += math.radians(offset_deg)
-        away.append(f"{offset_deg:g} deg: {arm6_sigma(arm, arm_data, q)[-1]:.4f}")
-    print(f"{kind:>8}: q = {np.round(np.degrees(pose.q), 2)} deg")
-    print(f"          {pose.why}; wrist centre {np.round(wc, 4) + 0.0} m")
-    print(f"          sigma = {np.array2string(sigma, precision=3, suppress_small=True)}, "
-          f"sigma_min below 1e-15: {sigma[-1] < 1e-15}")
-    print(f"          moving j{pose.joint + 1} away -> sigma_min at {', '.join(away)}")
-
-# %% [markdown]
-# In every case σ_6 is zero to rounding (below $10^{-15}$, the last digits are noise) and grows roughly in proportion to the
-# distance from the pose. The other five change only gently: a singularity costs one direction,
-# not the arm's general ability to move.
+# boundary singularity lies outside the elbow's range. The shoulder pose solves
+# $L_u \sin(J_2 + \alpha_u) + L_f \sin(J_2 + J_3 + \alpha_f) = 0$ for $J_3$ at $J_2 = 0.6$ rad.
 #
 # **What is lost.** The left singular vector $u_{min}$ is the twist the tool can no longer produce;
 # the right one $v_{min}$ is a joint motion that does nothing at all. Expressed at the TCP the twist
@@ -440,46 +721,16 @@ print(f"wrist: J4 axis x J5 axis = {show(n / np.linalg.norm(n))}; angular part o
 # * **Shoulder:** the wrist centre cannot move sideways, out of the arm's vertical plane ($\pm Y$ here):
 #   $J_1$, the only joint that could push it there, just spins it in place. $v_{min}$ is $J_1$
 #   with $J_4$ and $J_6$ undoing the orientation change.
-#
-# ## Live demos: drive the arm through each singularity
-#
-# The slider turns one joint through the singular pose (offset 0). The plot shows the six
-# singular values on a log scale, σ_6 in red diving towards zero at the singular pose; the
-# view draws the lost direction at the TCP: red arrow its linear part, blue arrow the axis of
-# its angular part (0.3 m for a unit twist), with the lines that align drawn in yellow and
-# green. The readout prints $u_{min}$ and $v_{min}$.
-
-# %%
-# NBVAL_IGNORE_OUTPUT
-# why: a live widget (nbval cannot compare widget views)
-from armbook.demos.singularity import arm6_singularity_explorer
-
-boundary_demo = arm6_singularity_explorer("boundary")
-boundary_demo.offline("offset", np.linspace(-20, 20, 17), title="Boundary: move J3 through the outstretched pose")
-boundary_demo
-
-# %%
-# NBVAL_IGNORE_OUTPUT
-# why: a live widget (nbval cannot compare widget views)
-wrist_demo = arm6_singularity_explorer("wrist")
-wrist_demo.offline("offset", np.linspace(-20, 20, 17), title="Wrist: move J5 through 0 (J4 and J6 aligned)")
-wrist_demo
-
-# %%
-# NBVAL_IGNORE_OUTPUT
-# why: a live widget (nbval cannot compare widget views)
-shoulder_demo = arm6_singularity_explorer("shoulder")
-shoulder_demo.offline("offset", np.linspace(-20, 20, 17), title="Shoulder: move J2 so the wrist centre crosses the J1 axis")
-shoulder_demo
 
 # %% [markdown]
-# ## Is `compute_uv=False` "several times faster"?
+# ## Deep dive: is `compute_uv=False` "several times faster"?
+#
+# *A timing check of a claim in the source chapter; the rest of the book does not depend on it.*
 #
 # Only σ is needed to test for a singularity, and `np.linalg.svd(J, compute_uv=False)` skips
-# the matrices $U$ and $V$. The chapter says this makes it several times faster. The cell
-# below times both on the sizes of this chapter. Timings vary from run to run (the machine is
-# shared), so its output is not compared by the tests, and `benchmarks/singularity_sweep.py`
-# makes the same measurement more carefully.
+# $U$ and $V$. The source chapter says this makes it several times faster. The cell below times
+# both on this chapter's sizes; timings vary from run to run, so its output is not compared by
+# the tests, and `benchmarks/singularity_sweep.py` makes the same measurement more carefully.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -507,97 +758,6 @@ print("verdict:", verdict)
 # %% [markdown]
 # On our runs (here and in the benchmark) skipping $U$ and $V$ helped, but by less than a
 # factor of 3 at every size: for matrices this small much of the time is the fixed cost of the
-# call itself, which both variants pay. It is a sound habit, and "several times" overstates it
-# at these sizes. It also matters little in absolute terms: the SVD of a 6x6 matrix takes
-# microseconds, less than one Jacobian-plus-DLS step of the arm (the benchmark prints both).
-#
-# ## When things go wrong
-#
-# | Symptom | Likely cause | What to do |
-# |---|---|---|
-# | The arm suddenly jerks; joints are told to turn by whole turns | near a singularity with a plain pseudo-inverse | use DLS (λ around 0.02 m/rad for this arm), and/or limit the step size |
-# | A σ_min check warns in every pose of a planar arm | the 3x3 $J_{pos}$ has a zero row by construction | take σ_min of the rows of the motion plane (`sigma_min(J, plane="xz")`) |
-# | DLS converges, but stops short of the target | the target is at the workspace boundary; DLS damps the lost direction | check reachability first; the residual is the honest answer |
-# | `det(J Jᵀ) ≈ 0` as a singularity test is hard to threshold | the determinant is the product of all $\sigma_i^2$ and scales with the units | test σ_min or σ_min/σ_max instead |
-# | pinv is fine at the singular pose but wild near it | the rcond cut-off zeroes exact directions only | damp instead of cutting off |
-#
-# ## Exercise 4
-#
-# The chapter's exercise asks you to stretch an arm until its joints are almost 0 and see how
-# large the pseudo-inverse step gets. Make it concrete: the 3-link arm at
-# $q = (\varepsilon, -\varepsilon, \varepsilon/2)$ with **ε = 0.005 rad** (between two rows of the table), asked
-# for $\Delta x = (0, 0, 0.01)$ m. Compute
-#
-# 1. σ_min of the arm (in m/rad),
-# 2. $\lVert \Delta q \rVert$ with the pseudo-inverse (rad),
-# 3. $\lVert \Delta q \rVert$ with DLS, λ = 0.02 (rad).
-#
-# The cell below is a first attempt with two classic mistakes in it; the checker names them.
-# Fix the two lines and run it again. (Tolerance: 1 %.)
-
-# %%
-from armbook.exercises.ch07_singularities import check_exercise_4
-
-set_q(model, data, joints, near_straight_q(0.005))
-J_pos, _ = site_jacobian(model, data, "tip", joints)
-lam = 0.02
-my_sigma_min = np.linalg.svd(J_pos, compute_uv=False).min()
-my_dq_pinv = np.linalg.norm(np.linalg.pinv(J_pos) @ dx)
-my_dq_dls = np.linalg.norm(J_pos.T @ np.linalg.solve(J_pos @ J_pos.T + lam * np.eye(3), dx))
-print(check_exercise_4(my_sigma_min, my_dq_pinv, my_dq_dls))
-
-# %% [markdown]
-# The chapter's exercise is worded for the **2-link** arm, but the numbers in its answer (σ ≈ 0.0013,
-# 7.89 rad) are those of the 3-link arm at ε = 0.01. The 2-link arm (`planar_2link.xml`, links 0.3
-# and 0.25 m) gives similar but different figures; its singularity depends on the elbow alone:
-
-# %%
-arm2, data2 = load("planar_2link")
-for q in ([0.01, -0.01], [0.01, 0.0]):
-    J2, _ = planar_jacobian(arm2, data2, q)
-    print(f"2-link at q = {q}: sigma_min = {singular_values(J2)[-1]:.5f} m/rad, |dq| pinv = "
-          f"{np.linalg.norm(pinv_step(J2, dx_xz)):.3f} rad, DLS = {np.linalg.norm(dls_step(J2, dx_xz, 0.02)):.4f} rad")
-
-# %% [markdown]
-# ## Check yourself
-#
-# 1. Why is the third singular value of the planar arm's 3x3 position Jacobian always 0, and why
-#    does that not mean the arm is always singular?
-# 2. At σ = λ/10, is the DLS step larger or smaller than at σ = λ? And at σ = 10λ?
-# 3. What is the largest joint step DLS with λ = 0.05 m/rad can command for a 1 cm tool step?
-# 4. At the exact singularity `np.linalg.pinv` returns no motion along the lost direction. Why is
-#    that no comfort in practice?
-# 5. Which joint combination does nothing at the wrist singularity of a spherical wrist?
-# 6. Why is "in line" not $J_3 = 0$ for the 6-axis arm?
-#
-# <details><summary>Answers</summary>
-#
-# 1. All hinges turn about $Y$, so no joint can move the tip along $Y$: the $y$-row is zero by
-#    construction. Singularity is about losing a direction *within* the plane, so σ_min is the
-#    smallest singular value of the 2x3 $XZ$ Jacobian (σ_2 of the 3x3).
-# 2. Smaller in both cases: $\sigma/(\sigma^2+\lambda^2)$ peaks at σ = λ. At λ/10 and at 10λ it is
-#    $\frac{10}{101\lambda}$, about a fifth of the peak $\frac{1}{2\lambda}$.
-# 3. $|\Delta x|/(2\lambda) = 0.01/0.1 = 0.1$ rad.
-# 4. A real arm is never exactly singular; a hair away, σ is tiny but above the rcond cut-off and
-#    the step is enormous. The cut-off also makes the command jump as σ crosses it.
-# 5. $J_4$ and $J_6$ turning by equal and opposite angles (their axes coincide at $J_5 = 0$).
-# 6. The wrist centre is offset $(-0.28, 0, 0.03)$ m from the elbow axis, so the forearm direction is
-#    at atan2(−0.28, 0.03) ≈ −83.9° in the elbow's frame; it lines up with the upper arm at $J_3 ≈ 83.9°$.
-#
-# </details>
-#
-# ## Summary
-#
-# * A singularity is a pose where the Jacobian loses a direction: some singular value σ_i is 0.
-#   Near it, producing that direction needs joint motion of order 1/σ_i.
-# * The pseudo-inverse divides each component of the wanted step by its σ; it explodes near a
-#   singularity and, by the SVD convention, returns nothing for a direction whose σ is below
-#   rcond·σ_max. Nearly singular is the dangerous case.
-# * For a planar arm, "σ_min" is the smallest singular value of the in-plane rows; the out-of-plane
-#   row is zero by construction and its zero singular value means nothing.
-# * Damped least squares, $\Delta q = J^\mathsf{T}(JJ^\mathsf{T} + \lambda^2 I)^{-1}\Delta x$, replaces 1/σ by
-#   σ/(σ²+λ²): exact far from singularities, switched off close to them, and never larger than
-#   $|\Delta x|/(2\lambda)$. The price is that it does not deliver the lost direction.
-# * A 6-axis arm with a spherical wrist has boundary (arm outstretched), wrist ($J_5 = 0$) and
-#   shoulder (wrist centre on the $J_1$ axis) singularities; all three are inside this arm's limits,
-#   the folded boundary is not.
+# call, which both variants pay. It is a sound habit, and "several times" overstates it at
+# these sizes. The SVD of a 6x6 matrix takes microseconds, less than one Jacobian-plus-DLS step
+# of the arm (the benchmark prints both).

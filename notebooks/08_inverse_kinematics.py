@@ -18,30 +18,25 @@
 #
 # **Learning goals.** After this chapter you can
 #
-# 1. say why going from a tool pose back to joint values (inverse kinematics, 逆运动学, IK) is harder than
-#    forward kinematics: there may be no answer, one, or several;
-# 2. write the Jacobian iteration with damped least squares, read its convergence plot, and choose the
-#    step size α and the damping λ;
-# 3. tell an honest failure ("out of reach", "stuck at a joint limit") from a wrong answer;
-# 4. solve the 6-axis arm in closed form by splitting position from orientation at the spherical wrist;
-# 5. choose one of several solutions (nearest, within limits, least motion);
-# 6. check two claims by measurement: that the iterative solver lands on the solution nearest its start,
-#    and that a 6-axis arm has up to 8 solutions.
+# 1. say why going from a tool pose back to joint values (inverse kinematics, 逆运动学, IK) may give
+#    no answer, one, or several, and tell an honest failure from a wrong answer;
+# 2. write the Jacobian iteration with damped least squares and choose its α and λ;
+# 3. solve the 6-axis arm in closed form at its spherical wrist, and choose one of its solutions.
 #
-# Forward kinematics (FK) always has exactly one answer: give the joints values, multiply the
-# transforms, and the tool is somewhere. Inverse kinematics asks the opposite question, "which
-# joint values put the tool *here*?", and every comfortable property of FK is lost:
+# Forward kinematics (FK) has exactly one answer. Inverse kinematics asks "which joint values
+# put the tool *here*?", and loses that comfort:
 #
 # | property | what it means | what to do about it |
 # |---|---|---|
 # | there may be **no** answer | the target is outside the workspace, or needs a joint beyond its limit | detect it and say so |
 # | there may be **several** | elbow up or down, shoulder front or back, wrist flipped or not | choose one on purpose |
 # | a 6-axis arm has **up to 8** per pose | 2 x 2 x 2 of the choices above | a selection strategy |
-# | most arms have **no closed form** | the equations are nonlinear in q | iterate, and watch convergence |
+# | a **closed form** exists only for some arms | the equations are nonlinear in q | iterate, or build the arm so that one exists |
 # | **singular** poses | the Jacobian loses a direction | damp the step (chapter 7) |
 #
-# This chapter builds both kinds of solver for the book's arm: a general iterative one that
-# works for any arm, and a closed-form one that works because of how this arm is built.
+# A general chain has no closed form and must be iterated, but most industrial 6-axis arms are
+# *built* to have one: their last three axes meet in a point (a spherical wrist). So is the book's
+# arm, and this chapter writes both solvers: iterative for any arm, closed-form for this class.
 
 # %%
 import numpy as np
@@ -62,46 +57,33 @@ print("target position p =", np.round(T_goal[:3, 3], 4), "m")
 # %% [markdown]
 # ## The Jacobian iteration
 #
-# Chapter 6 gave the Jacobian, $\Delta x \approx J(q)\,\Delta q$: for a *small* joint step the tool
-# moves by $J\Delta q$. Turned around, it says which joint step should remove a small error.
-# For a large error the linear model is wrong, so the solver takes a part of the step, looks
-# again, and repeats:
+# The Jacobian (chapter 6), $\Delta x \approx J(q)\,\Delta q$ for a small step, turned around says
+# which joint step removes a small error. For a large error the solver takes part of the step,
+# looks again, and repeats:
 #
-# 1. FK: where is the tool now, $p(q)$ (and $R(q)$)?
-# 2. error: $e = p_{target} - p(q)$ (m);
-# 3. if $\|e\| <$ `tol`: done;
-# 4. Jacobian $J(q)$ at the current $q$ (MuJoCo's `mj_jacSite`, through `site_jacobian`);
-# 5. damped least-squares step $\Delta q = J^\top (J J^\top + \lambda^2 I)^{-1} e$ (chapter 7);
-# 6. $q \leftarrow \mathrm{clip}(q + \alpha\,\Delta q,\ q_{min},\ q_{max})$, with $\alpha\,\Delta q$ first shortened
-#    (same direction) if any joint would move more than `max_step` = 0.5 rad;
-# 7. back to 1, until converged, stalled, or out of iterations.
+# 1. FK: where is the tool now, $p(q)$?
+# 2. error: $e = p_{target} - p(q)$ (m); if $\|e\| <$ `tol`: done;
+# 3. Jacobian $J(q)$ at the current $q$ (MuJoCo's `mj_jacSite`);
+# 4. damped least-squares step $\Delta q = J^\top (J J^\top + \lambda^2 I)^{-1} e$ (chapter 7);
+# 5. $q \leftarrow \mathrm{clip}(q + \alpha\,\Delta q,\ q_{min},\ q_{max})$, with $\alpha\,\Delta q$ first
+#    shortened if any joint would move more than `max_step` = 0.5 rad; back to 1.
 #
-# In `mode="pose"` the error also has an orientation part, the rotation still missing from the
-# current tool frame to the target frame, $R_{target} R(q)^\top$, written as an axis times an
-# angle (rad); the Jacobian gets the three rotational rows and becomes $6 \times 6$.
-#
-# A few details make the loop trustworthy. Success is decided by the FK of the very $q$ that is
-# returned, never by a prediction. And the loop stops by itself when it stops making progress
-# (`stall_iter` iterations without the error shrinking by 1 %), so a hopeless target ends
-# quickly with a reason instead of running to `max_iter`. A joint pressed against a limit is
-# taken out of the step, so that the other joints do its share, and J4 and J6, whose ranges span
-# more than a full turn, continue from the other end of their range instead of stopping at it.
+# In `mode="pose"` the error also holds the **orientation error**, the missing rotation
+# $R_{target} R(q)^\top$ as axis times an angle (rad), and $J$ gets its rotational rows. Success is decided by the FK of the returned $q$,
+# and a solve that stops making progress (`stall_iter` iterations) ends with a reason.
 
 # %%
 result = solve_ik(model, None, T_goal[:3, 3], q0=np.zeros(6))
 print(result)
-print("success:", result.success, "| reason:", result.reason)
 print("error at each iteration (mm):", ", ".join(f"{e * 1000:.3g}" for e in result.history))
 print(f"FK of the returned q misses the target by {np.linalg.norm(chain.fk(result.q)[:3, 3] - T_goal[:3, 3]) * 1000:.4f} mm")
 print("returned q (deg):", np.round(np.degrees(result.q), 1))
 print("q_goal     (deg):", np.round(np.degrees(q_goal), 1))
 
 # %% [markdown]
-# The error shrinks by roughly the same factor every iteration (a straight line on a log
-# scale, plotted below), because with α = 0.5 each step removes about half of what is left. The solver found *a* $q$ that
-# puts the tool at the target, but not `q_goal`: for a position alone the 6-axis arm has three
-# joints to spare, and there is a whole family of answers. Asking for the full pose pins it down
-# to one of a handful of answers (how many, we count later), here the one we started from:
+# With α = 0.5 each step removes about half of the error. The solver found *a* $q$ for the
+# target, but not `q_goal`: for a position alone the arm has three joints to spare. The full pose
+# pins it down to one of a handful (here the one we started from):
 
 # %%
 pose_result = solve_ik(model, None, T_goal, mode="pose", q0=np.zeros(6))
@@ -109,18 +91,63 @@ print(pose_result)
 print("returned q (deg):", np.round(np.degrees(pose_result.q), 1))
 
 # %% [markdown]
+# ## Write it yourself: the DLS IK loop
+#
+# The position-mode loop of `IKSolver`, written out, with the library's limit handling: a joint
+# pressed against a limit gets no share of the step (its column of $J$ is zeroed and the step
+# solved again), and J4 and J6, with more than a full turn of range, wrap by $2\pi$.
+# `compare_ik_loop` runs it and `IKSolver.solve` from the same starts on 60 reachable targets.
+# The cell is correct; break it (drop the damping, set `alpha=1.0`, or delete the limit block)
+# and run it again to see where it differs.
+
+# %%
+from armbook.exercises.ch08_inverse_kinematics import compare_ik_loop
+
+solver = IKSolver(model, "end_effector")
+lower, upper = solver.lower, solver.upper  # the joint limits (rad)
+wraps = solver.wraps                       # True for J4 and J6, whose ranges span a full turn or more
+
+
+def my_ik(arm, p_target, q0, alpha=0.5, lam=0.02, tol=1e-4, max_iter=200, max_step=0.5):
+    """Position IK by DLS iteration; returns (q in rad, converged, iterations)."""
+    def dls(J, e):                                          # Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e
+        return J.T @ np.linalg.solve(J @ J.T + lam**2 * np.eye(len(e)), e)
+    q = np.array(q0, dtype=float)
+    for k in range(max_iter + 1):
+        arm.update(q)                                       # 1. FK at the current q
+        error = p_target - arm.site_position()              # 2. what is still missing (m)
+        if np.linalg.norm(error) < tol:
+            return q, True, k
+        if k == max_iter:
+            return q, False, k
+        J_pos = arm.site_jacobian()[0]                      # 3. the 3 x 6 position Jacobian
+        dq = dls(J_pos, error)                              # 4. the DLS step
+        for _ in range(2):                                  #    joints pressed against a limit get no share
+            held = ~wraps & (((q <= lower) & (dq < 0)) | ((q >= upper) & (dq > 0)))
+            if not held.any():
+                break
+            J_pos[:, held] = 0.0
+            dq = dls(J_pos, error)
+            dq[held] = 0.0
+        dq = alpha * dq
+        dq *= min(1.0, max_step / np.abs(dq).max())         # 5. no joint moves more than max_step
+        q = q + dq
+        q[wraps & (q > upper)] -= 2 * np.pi                 #    J4 and J6 wrap by a full turn,
+        q[wraps & (q < lower)] += 2 * np.pi
+        q = np.clip(q, lower, upper)                        #    the other joints stop at their limits
+
+
+print(compare_ik_loop(my_ik))
+
+# %% [markdown]
 # ## Step size α and damping λ
 #
-# The same target, the same start, and one setting changed at a time. Each curve is the
-# position error (log scale) per iteration; the legend gives the number of iterations. The left
-# panel varies α for the target above. The right panel varies λ for a target near the edge of
-# the workspace, where the arm is almost stretched and the Jacobian almost singular, so that
-# the damping matters.
+# One setting changed at a time, from the same start. Left: α, for the target above. Right: λ,
+# for a target near the edge of the workspace, where the Jacobian is almost singular.
 
 # %%
 from armbook.demos.ik import convergence_figure
 
-solver = IKSolver(model, "end_effector")
 analytic = SphericalWristIK(model, "end_effector")
 q_stretched = np.array([0.3, -1.0, -analytic.phi + 0.05, 0.0, 0.1, 0.0])  # elbow 0.05 rad short of straight
 p_edge = chain.fk(q_stretched)[:3, 3]
@@ -133,39 +160,16 @@ for label, r in {**by_alpha, **by_lam}.items():
 convergence_figure({"step size α (λ = 0.02)": by_alpha, "damping λ (α = 0.5), target near the edge": by_lam}, tol=1e-4)
 
 # %% [markdown]
-# What the curves say:
-#
-# * **α** sets the rate. Each step removes about a fraction α of the error, so α = 0.1 needs many
-#   more iterations than α = 0.5, and for this easy target the full step α = 1 is fastest.
-#   The chapter's advice (α between 0.1 and 0.6) is about the bad cases: a large step overshoots
-#   where the linear model is poor (large errors, strong curvature, near singular poses). Our
-#   solver also caps every joint's move per iteration (`max_step`), which catches most of those
-#   overshoots; the cell after this list measures α with and without that cap.
-# * **λ** costs speed where the Jacobian is small. DLS scales a direction with singular value σ by
-#   σ / (σ² + λ²) instead of 1/σ: the same when σ ≫ λ, much less when σ is comparable to λ. Near the
-#   edge of the workspace the outward σ is small, so a large λ crawls and runs out of
-#   iterations, while a small λ converges. A small λ is not free either: near an *exact*
-#   singularity it lets the steps grow large, which is what the damping is there to prevent
-#   (chapter 7). The book's default λ = 0.02 is a compromise.
-
-# %%
-targets = [chain.fk(q)[:3, 3] for q in chain.sample_q(300, np.random.default_rng(1))]
-print(f"{len(targets)} random reachable targets, position mode, from q = 0:")
-for cap in (0.5, None):
-    for a in (0.3, 0.5, 1.0):
-        runs = [solver.solve(p, q0=np.zeros(6), alpha=a, max_step=cap) for p in targets]
-        print(f"  max_step = {str(cap):<4}  α = {a}: {np.mean([r.success for r in runs]):6.1%} reached, "
-              f"median {np.median([r.iterations for r in runs]):3.0f} iterations")
-
-# %% [markdown]
-# With the cap, the step size hardly changes *whether* a target is reached, only how fast;
-# without it, the full step α = 1 loses targets that the smaller steps still reach.
+# * **α** sets the rate: each step removes about a fraction α of the error. The advice α = 0.1 to
+#   0.6 is for bad cases, where a large step overshoots; `max_step` catches most (a deep dive).
+# * **λ** costs speed where the Jacobian is small: DLS scales a direction with singular value σ by
+#   σ / (σ² + λ²) instead of 1/σ. Near the edge the outward σ is small, so a large λ crawls; a
+#   small λ lets steps grow near an exact singularity (chapter 7). λ = 0.02 is a compromise.
 #
 # ## When there is no answer
 #
-# A target 0.9 m in front of the shoulder is beyond the arm's reach. The solver does not throw an
-# exception and does not pretend: it returns its best attempt, `success=False`, and a sentence
-# that says what happened and why:
+# A target 0.9 m in front of the shoulder is beyond reach. The solver neither raises nor
+# pretends: it returns its best attempt, `success=False`, and a sentence that says why:
 
 # %%
 shoulder = solver.reach.p_world
@@ -174,13 +178,14 @@ print("success:", far.success, "| reason:", far.reason, "| iterations:", far.ite
 print(far.message)
 print("q within the limits:", bool(np.all((far.q >= chain.lower) & (far.q <= chain.upper))),
       "| finite:", bool(np.all(np.isfinite(far.q))))
+print(f"the shoulder (J2 axis) is at {shoulder} m; the reach from it is {solver.reach.radius:.4f} m = "
+      + " + ".join(f"{length:.4f}" for length in solver.reach.lengths) + " m")
 
 # %% [markdown]
 # "Beyond the reach" is a proof: the distance from the shoulder (the J2 axis, which stays put
-# whatever J1 does) is larger than the sum of the fixed distances along the chain from there to
-# the tool. Inside that bound the solver can only say what it saw. Here is a target that *is*
-# reachable as a position, with a demanded orientation: the tool pointing straight back at the
-# robot. Position-only succeeds; the full pose stalls:
+# whatever J1 does) exceeds upper arm + forearm + tool. Inside that bound the solver can only say
+# what it saw. This target is reachable as a position, but with the tool pointing straight back
+# at the robot; position-only succeeds, the full pose stalls:
 
 # %%
 from armbook.frames import make_transform
@@ -191,33 +196,52 @@ print("position only:", solver.solve(T_back[:3, 3], q0=np.zeros(6)))
 print("full pose:    ", solver.solve(T_back, q0=np.zeros(6), mode="pose"))
 
 # %% [markdown]
-# The message cannot prove that the pose is impossible, and it says so ("may lie where the
-# joint limits cut the workspace, or another start may reach it"). The closed-form solver of
-# the next sections can: it finds the wrist centre that this pose needs, and that point is out of
-# the arm's reach (its message comes later in this chapter).
+# The message cannot prove this pose impossible, and says so; the closed form below can.
+# (Chapter 10 reproduces the common IK failures; a deep dive maps the source chapter's
+# troubleshooting table onto this solver.)
 #
-# The troubleshooting table of the source chapter, and where each remedy lives in `solve_ik`:
+# ## Exercise 8.1: what the reach bound proves
 #
-# | symptom | usual cause | in this solver |
-# |---|---|---|
-# | no convergence, joints jumping about | target outside the workspace | stall detection; the message compares the distance with the reach |
-# | sudden "twitch", joints spinning | near a singularity with a plain pseudo-inverse | DLS step, λ = 0.02 by default |
-# | joint values beyond the limits | no clipping | clipping after every step; J4/J6 wrap by 2π |
-# | position right, orientation wrong | only the position Jacobian was used | `mode="pose"` stacks $J_{pos}$ and $J_{rot}$ |
-# | a stale Jacobian (all zeros on a brand-new `MjData`) | kinematics not recomputed after changing qpos | `site_jacobian` runs `mj_kinematics` and `mj_comPos` first |
-# | a different answer every run | several solutions; the start decides | warm start from the current q (the default with `data`) |
-# | overshoot, divergence | step size too large | α = 0.5 by default; try smaller |
-# | joint commands too large | a big error met near a singular start | `max_step` limits every joint's move per iteration |
+# For each of the five targets below (world frame, m), does the reach bound *prove* that no
+# configuration of arm6 gets there? Use the shoulder and the reach printed two cells above, and
+# answer with five booleans (`True`: proved unreachable). The cell holds a typical first attempt;
+# change it and run the cell again.
 #
+# <details><summary>Hint</summary>
+#
+# The bound is a sphere about the shoulder (the J2 axis), not about the base: J1 turns the arm
+# about a vertical axis through the shoulder, so that point never moves. Its radius is the whole
+# chain from there: upper arm, forearm *and* the tool. A target inside the sphere is not proved
+# reachable; the bound simply says nothing about it.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# my_answer = [bool(solver.reach.distance(p) > solver.reach.radius) for p in EXERCISE_8_1["targets"]]
+# ```
+#
+# gives `[True, False, True, False, False]`: the first and third targets are farther than
+# 0.6566 m from the shoulder at (0, 0, 0.32) m. The second is farther than that from the *base*,
+# and the second and fourth are farther than upper arm plus forearm ($a + b$) from the shoulder,
+# but both lie inside the bound.
+#
+# </details>
+
+# %%
+from armbook.exercises.ch08_inverse_kinematics import EXERCISE_8_1, check_exercise_8_1
+
+print("targets (m):", EXERCISE_8_1["targets"])
+my_answer = [bool(np.linalg.norm(p) > 0.6566) for p in EXERCISE_8_1["targets"]]
+print(check_exercise_8_1(my_answer))
+
+# %% [markdown]
 # ## Live demo: the arm follows the target
 #
-# Move the target with the `x`, `y`, `z` sliders. Each move runs `solve_ik` in position mode,
-# warm-started from the arm's current configuration, and draws the answer in place: the sphere
-# is green when the target is reached and red when not; the plot is that solve's convergence;
-# the readout gives iterations, residual and the solver's sentence. Because each solve starts
-# where the last one ended, the arm moves smoothly and needs only a few iterations per move.
-# The pre-rendered scrubber below (for the HTML book) moves the target along x at fixed y and z,
-# from beyond the arm's reach in front of it towards the base.
+# Move the target with the sliders. Each move runs `solve_ik` warm-started from the current
+# configuration, so the arm moves smoothly. The sphere is green when the target is reached, red
+# when not; the plot shows that solve's convergence.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -232,62 +256,92 @@ follower
 # %% [markdown]
 # ## The closed form for arm6: position and orientation apart
 #
-# For the general arm there is only the iteration. The book's arm is not general: the axes of
-# J4, J5 and J6 meet in one point, the **wrist centre** (a spherical wrist, chapter 1). Turning
-# the wrist joints spins the tool *about* that point but never moves it, so the problem splits
-# in two (Pieper's method):
+# The axes of arm6's J4, J5 and J6 meet in one point, the **wrist centre** (a spherical wrist,
+# chapter 1). The wrist joints spin the tool *about* that point but never move it, so the problem
+# splits in two (Pieper's method):
 #
-# **1. Where must the wrist centre be?** The tool centre point (TCP) sits at a fixed offset
-# $p_{flange,tcp}$ from the wrist centre, in the flange frame. Given the target pose, subtract it:
+# **1. Where must the wrist centre be?** The tool centre point (TCP) sits $d_6$ from it along the
+# tool's approach axis $\hat a$: $p_{wc} = p_{tcp} - d_6\,\hat a$. arm6's tool approaches along its
+# **own −x axis**, $\hat a = -R_{world,tcp}\,(1, 0, 0)^\top$ (many robots use +z).
 #
-# $$p_{wc} = p_{tcp} - R_{world,flange}\; p_{flange,tcp}, \qquad R_{world,flange} = R_{world,tcp} R_{flange,tcp}^\top .$$
-#
-# **2. J1, J2, J3 put the wrist centre there.** J1 turns the arm's vertical plane to face the
-# wrist centre, in two ways: forearm towards it ("front"), or half a turn round, leaning back over
-# the top ("back"). In that plane the shoulder (J2), the elbow (J3) and the wrist centre form a
-# triangle with sides $a$ (upper arm) and $b$ (forearm). The forearm is not straight along the J3
-# frame's axis: the wrist centre sits at $(-0.28, 0, 0.03)$ m from the elbow in the J3 frame, so
-# $b = \sqrt{0.28^2 + 0.03^2}$ and the offset points at the angle $\varphi = \operatorname{atan2}(-0.28, 0.03)$.
-# With $(u, w)$ the wrist centre seen from the shoulder in the arm's plane and $r^2 = u^2 + w^2$,
-# the law of cosines gives the triangle's elbow angle $\theta_2 = q_3 + \varphi$ two ways (elbow up, elbow down):
+# **2. J1, J2, J3 put the wrist centre there.** With the wrist centre at $(x, y, z)$ in the J1
+# frame, J1 turns the arm's vertical plane to face it, $q_1 = \operatorname{atan2}(-y, -x)$ ("front":
+# the arm's front is link 1's −x), or half a turn round, leaning back ("back"). From the shoulder
+# at $(s_x, 0, s_z)$ the wrist centre is at $u = x\cos q_1 + y \sin q_1 - s_x$, $w = z - s_z$ in that
+# plane: a triangle with sides $a$ (upper arm) and $b$ (forearm). The forearm is bent: the wrist centre sits
+# at $(-0.28, 0, 0.03)$ m from the elbow in the J3 frame, so $b = \sqrt{0.28^2 + 0.03^2}$ and the
+# triangle's elbow angle is $\theta_2 = q_3 + \varphi$ with $\varphi = \operatorname{atan2}(-0.28, 0.03)$. The law
+# of cosines, with $r^2 = u^2 + w^2$, gives it two ways (elbow up, elbow down):
 #
 # $$\cos\theta_2 = \frac{r^2 - a^2 - b^2}{2ab}, \qquad
 #   q_2 = \operatorname{atan2}(u, w) - \operatorname{atan2}(b\sin\theta_2,\ a + b\cos\theta_2), \qquad
 #   q_3 = \theta_2 - \varphi .$$
 #
-# **3. J4, J5, J6 supply the orientation.** With the first three joints known, so is $R_{world,3}$,
-# and the wrist must make up the rest: $R_x(q_4)\,R_y(q_5)\,R_x(q_6) = R_{world,3}^\top R_{world,flange}$.
-# The $(0,0)$ entry of that product is $\cos q_5$, so $q_5 = \pm\arccos(\cdot)$ (wrist "no flip" with
-# $q_5 < 0$, "flip" with $q_5 > 0$: our naming; vendors differ), and $q_4, q_6$ follow from the
-# first column and the rest (`SphericalWristIK.wrist_solutions`).
+# **3. J4, J5, J6 supply the orientation.** With $R_{world,3}$ known, the wrist makes up the rest:
+# $R_x(q_4)\,R_y(q_5)\,R_x(q_6) = R_{world,3}^\top R_{world,flange}$. The $(0,0)$ entry is $\cos q_5$, so
+# $q_5 = \pm\arccos(\cdot)$ (wrist "no flip" for $q_5 < 0$, "flip" for $q_5 > 0$: our naming), and
+# $q_4, q_6$ follow. The two wrist solutions are partners, $(q_4 + \pi, -q_5, q_6 + \pi)$.
 #
-# 2 x 2 x 2 = 8 candidates. Every length and offset is read from the model file, not typed in:
+# 2 x 2 x 2 = 8 candidates. Every length and offset is read from the model file:
 
 # %%
 print(f"shoulder (J2 axis) in the J1 frame: {analytic.p_j1_shoulder} m; J1 frame origin in the world: {analytic.T_world_j1[:3, 3]} m")
 print(f"a (J2 to J3) = {analytic.a:.4f} m;  b (J3 to wrist centre) = {analytic.b:.4f} m;  φ = {np.degrees(analytic.phi):.2f} deg")
-print(f"TCP in the flange frame: {analytic.p_flange_tcp} m  (0.115 m along the tool axis, -X of link6)")
+print(f"TCP in the flange frame: {analytic.p_flange_tcp} m  (d6 = {np.linalg.norm(analytic.p_flange_tcp):.3f} m along the tool axis, -X of link6)")
 goal = analytic.solve(T_goal)
 print(goal)
 print(f"largest FK error over all solutions: {max(s.fk_error for s in goal.solutions):.1e}")
 print("q_goal is solution", [k for k, s in enumerate(goal.solutions) if np.abs(s.q - q_goal).max() < 1e-9])
 
 # %% [markdown]
-# Every candidate is run through forward kinematics (`KinematicChain.fk_batch`) and reproduces
-# the target to rounding error, and `q_goal` is among them. Angles are first moved by ±2π into a
-# joint's range where that is possible (J6 has ±360°), and the solutions that still break a limit
-# are flagged, not dropped: whether a solution is *allowed* is a separate question from whether
-# it *solves the equations*.
+# Every candidate reproduces the target under FK. Angles are moved by ±2π into a joint's range
+# where possible; solutions that still break a limit are flagged, not dropped.
 #
+# ## Write it yourself: the wrist centre and the triangle
+#
+# Steps 1 and 2 as code: `my_wrist_centre` (TCP pose to $p_{wc}$) and `my_arm_angles` (the wrist
+# centre in the J1 frame to the four branches $(q_1, q_2, q_3)$: front, back, each with
+# $\theta_2 = \pm\arccos$), compared with the library on 200 random poses (angles modulo 2π). The
+# cell is correct; break it (approach along +x, forget `s_z`, drop φ) and run it again.
+
+# %%
+from armbook.exercises.ch08_inverse_kinematics import compare_arm_angles, compare_wrist_centre
+
+d6 = np.linalg.norm(analytic.p_flange_tcp)                  # TCP to wrist centre (m)
+s_x, s_z = analytic.p_j1_shoulder[0], analytic.p_j1_shoulder[2]   # the shoulder in the J1 frame (m)
+a, b, phi = analytic.a, analytic.b, analytic.phi             # upper arm, forearm (m), forearm offset angle (rad)
+
+
+def my_wrist_centre(T_world_tcp):
+    """p_wc = p_tcp - d6 · a, with a the tool's approach axis (arm6: the TCP frame's -x), m."""
+    approach = -T_world_tcp[:3, 0]
+    return T_world_tcp[:3, 3] - d6 * approach
+
+
+def my_arm_angles(p_wc):
+    """(q1, q2, q3) in rad for a wrist centre p_wc in the J1 frame: 4 rows, front/back x elbow ±."""
+    x, y, z = p_wc
+    q1_front = np.arctan2(-y, -x)                            # the arm's front (-x of link 1) faces p_wc
+    rows = []
+    for q1 in (q1_front, q1_front + np.pi):                  # front, back
+        u = np.cos(q1) * x + np.sin(q1) * y - s_x            # p_wc in the arm's plane, from the shoulder
+        w = z - s_z
+        cos_theta2 = (u**2 + w**2 - a**2 - b**2) / (2 * a * b)    # law of cosines
+        for theta2 in (np.arccos(cos_theta2), -np.arccos(cos_theta2)):
+            q2 = np.arctan2(u, w) - np.arctan2(b * np.sin(theta2), a + b * np.cos(theta2))
+            rows.append([q1, q2, theta2 - phi])
+    return np.array(rows)
+
+
+print(compare_wrist_centre(my_wrist_centre))
+print(compare_arm_angles(my_arm_angles))
+
+# %% [markdown]
 # ## Live demo: the solutions one by one
 #
-# Step through the solutions with the `solution` slider. The arm is drawn in each (also in the
-# ones that break a limit; the table marks the offending joints in red); the orange sphere and
-# arrow mark the target position and the tool direction. The scrubber below steps through all
-# of them without a kernel. Each wrist-flip pair (solutions 0 and 1, 2 and 3, ...) looks the
-# same in the picture: the flip turns J4 and J6 by half a turn each, and the model's wrist and
-# gripper shapes are symmetric under a half turn. Only the joint values in the table differ; on
-# a real arm the cables and motors would show it.
+# The slider draws the arm in each solution (limit breaks in red in the table); the orange
+# sphere and arrow mark the target. Each wrist-flip pair (0 and 1, 2 and 3, ...) looks the same:
+# the flip turns J4 and J6 by half a turn, and the wrist shapes are symmetric under it.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -303,9 +357,8 @@ browser
 #
 # Three kinds of pose break the count of 8, and the solver says which:
 #
-# * **wrist singularity** (J5 = 0): J4 and J6 then turn about the same line, so only $q_4 + q_6$ is
-#   fixed: infinitely many splits. One representative is returned (J4 from `q_hint`), and the
-#   reason says so. The zero pose is one.
+# * **wrist singularity** (J5 = 0, as at the zero pose): J4 and J6 turn about one line, so only
+#   $q_4 + q_6$ is fixed; one split is returned (J4 from `q_hint`), and the reason says so.
 # * **shoulder singularity**: the wrist centre on the J1 axis; any J1 works.
 # * **out of reach**: no triangle closes; no solutions, and the reason gives the distances.
 
@@ -319,32 +372,25 @@ print(overhead.reason, "\n")
 print(analytic.solve(T_back).reason)
 
 # %% [markdown]
-# The last one is the "tool pointing back at the robot" pose from before: its wrist centre would
-# have to lie 0.115 m beyond the TCP, away from the robot, and that is farther from the shoulder than
-# upper arm and forearm reach. The iterative solver could only report that it was stuck; the
-# closed form proves it.
+# The last one is the "tool pointing back" pose: its wrist centre would lie $d_6$ beyond the TCP,
+# out of the arm's reach. The iteration could only report that it was stuck; the closed form proves it.
 #
 # ## Choosing one solution
 #
-# Which of the valid solutions should the robot use? The source chapter lists four strategies;
-# three of them are about joint values and are implemented in `select_solution` (the fourth,
-# "no collision", needs a collision check and is left out):
+# Of the source chapter's four strategies, `select_solution` implements the three about joint
+# values ("no collision" needs a collision check):
 #
-# * **nearest**: the smallest $\|q - q_{current}\|$: the smoothest move from where the arm is;
-# * **within limits**: drop every solution that breaks a limit; taken alone, as here, it picks the
-#   first valid one in a fixed branch order (front, elbow up, no flip first), like a robot's
-#   preferred configuration;
-# * **least motion**: the smallest *weighted* motion $\sqrt{\sum_k w_k\,\Delta q_k^2}$, where the
-#   weights are the mass each joint has to swing (read from the model), so the big base joints
-#   count more than the wrist ("energy").
+# * **nearest**: the smallest $\|q - q_{current}\|$, the smoothest move;
+# * **within limits**: the first valid solution in a fixed branch order, a preferred configuration;
+# * **least motion** (the source's "least energy"): the smallest $\sqrt{\sum_k w_k\,\Delta q_k^2}$, $w_k$
+#   the mass joint $k$ swings (kg), so base joints count more. The cost is then in √kg·rad (only
+#   the weights' ratios matter), and it is a *proxy* for effort, not an energy, which would need
+#   each joint's inertia and the speed of the move.
 #
-# Nearest and least motion only consider solutions within the limits, and compare each angle
-# with its nearest 2π alias (J6 at +300° and at −60° is the same tool roll but a very different
-# move). For one example:
+# Nearest and least motion take only valid solutions, each angle at its nearest 2π alias (J6 at
+# +300° and at −60° is the same tool roll but a very different move):
 
 # %%
-from armbook.studies.ch08_inverse_kinematics import compare_strategies
-
 q_current = np.radians([-30.0, -20.0, 60.0, 90.0, -30.0, 200.0])
 print("weights (kg swung per joint):", np.round(analytic.space.weights, 2))
 for strategy in ("nearest", "within_limits", "least_motion"):
@@ -353,29 +399,201 @@ for strategy in ("nearest", "within_limits", "least_motion"):
           f"largest joint move {np.degrees(np.abs(s.q - q_current).max()):6.1f} deg")
 
 # %% [markdown]
-# And over 500 random situations (the arm at a random in-limit configuration, the next target
-# the FK of another one):
+# ## Exercise 8.2: the nearest solution the arm can take
+#
+# The arm stands at $q_{now} = (-100, 45, -10, -95, -35, 340)°$ and must reach the goal pose
+# (`goal.solutions`, listed above). Which solution should "nearest" take? Work it out with numpy,
+# without `select_solution`, and give its index. The cell holds a typical first attempt; change it
+# and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Two rules from the list above: only solutions within the limits count, and J6's range of ±360°
+# holds two copies of most angles: compare with the one nearer to $q_{current}$ (`s.space.nearest_alias(s.q, q_current)` gives it).
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# def distance(s):
+#     return np.linalg.norm(s.space.nearest_alias(s.q, q_now) - q_now)
+# my_answer = min((k for k, s in enumerate(goal.solutions) if s.within_limits),
+#                 key=lambda k: distance(goal.solutions[k]))
+# ```
+#
+# gives solution 1 (front, elbow up, flip): its J6 of −165° is also reachable as +195°, close to the
+# current 340°. `select_solution(goal, q_now, "nearest")` picks the same branch.
+#
+# </details>
 
 # %%
+from armbook.exercises.ch08_inverse_kinematics import check_exercise_8_2
+
+q_now = np.radians([-100.0, 45.0, -10.0, -95.0, -35.0, 340.0])
+my_answer = min(range(len(goal.solutions)), key=lambda k: np.linalg.norm(goal.solutions[k].q - q_now))
+print(check_exercise_8_2(my_answer))
+
+# %% [markdown]
+# ## Exercise 8.3: restarts
+#
+# From a random start a pose-mode solve often stalls at a joint limit; a common remedy is to
+# **restart** from another random configuration. `exercise_8_3_setup()` gives 200 poses and five
+# sets of starts (`starts[k][i]`: start k of target i). How many targets does `solver.solve(T,
+# q0=..., mode="pose")` reach with at most 1, 2, 3 and 5 starts? And how many poses have an
+# analytic solution within the limits (the best restarts could do)? The cell holds a first
+# attempt, restarts still missing; change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Attempt k of target i must start from `starts[k][i]`. Record for each target the first start
+# that reached it; "at most n starts" counts the targets whose first success came at start n or
+# earlier. The second question counts poses, not solutions.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# first_success = np.zeros(len(targets), dtype=int)  # the start (1, 2, ...) that first reached each target; 0: none
+# for i, T in enumerate(targets):
+#     for k in range(len(starts)):
+#         if solver.solve(T, q0=starts[k][i], mode="pose").success:
+#             first_success[i] = k + 1
+#             break
+# reached = {n: int(((first_success > 0) & (first_success <= n)).sum()) for n in (1, 2, 3, 5)}
+# valid_poses = sum(bool(analytic.solve(T).valid) for T in targets)
+# ```
+#
+# The counts grow with each restart and approach, but do not reach, the 200 poses that the
+# analytic solver shows to have a solution within the limits (every target is the FK of an
+# in-limit configuration).
+#
+# </details>
+
+# %%
+from armbook.exercises.ch08_inverse_kinematics import check_exercise_8_3, exercise_8_3_setup
+
+targets, starts = exercise_8_3_setup()
+n_first = sum(solver.solve(T, q0=starts[0][i], mode="pose").success for i, T in enumerate(targets))
+reached = {1: n_first, 2: n_first, 3: n_first, 5: n_first}  # TODO: the restarts
+valid_poses = sum(len(analytic.solve(T).valid) for T in targets)
+print("reached:", reached, "| poses with a solution within the limits:", valid_poses)
+print(check_exercise_8_3(reached, valid_poses))
+
+# %% [markdown]
+# ## Check yourself
+#
+# 1. A position-only solve returned a $q$ different from the one that produced the target. Is
+#    that a bug?
+# 2. What does the damping λ trade, and where do you see it in the convergence plot?
+# 3. Why does a spherical wrist make a closed-form solution possible?
+# 4. What is special about a pose with $q_5 = 0$, and what does the analytic solver return there?
+# 5. A solution and its flipped-wrist partner $(q_4 + \pi, -q_5, q_6 + \pi)$: on arm6 (J4 ±190°,
+#    J5 ±135°, J6 ±360°), why is one within the limits exactly when the other is?
+# 6. The iterative solver failed on a target that passes the reach test. Name two possible reasons,
+#    and a way to find out which.
+#
+# <details><summary>Answers</summary>
+#
+# 1. No. A position is 3 numbers and the arm has 6 joints: a 3-dimensional family of
+#    configurations reaches it. The solver returns the one its iteration runs into from the start.
+# 2. Stability against speed: a larger λ bounds the step near singular poses (never more than
+#    1/(2λ) per unit error) but slows convergence wherever a singular value is comparable to λ, as
+#    the right panel shows near the edge of the workspace.
+# 3. The wrist joints turn the tool about a fixed point, so that point's position depends on
+#    J1..J3 only. That gives a 3-joint position problem (a triangle) and then a 3-joint
+#    orientation problem (Euler angles), each solvable in closed form.
+# 4. J4 and J6 turn about the same line (wrist singularity): only $q_4 + q_6$ is determined. The
+#    solver returns one representative split (J4 from `q_hint`) and says so in its reason.
+# 5. They share J1..J3. J5's range is symmetric, so $-q_5$ is in it when $q_5$ is; J4's range is
+#    wider than a full turn and J6's is two full turns, so $q_4 + \pi$ and $q_6 + \pi$ always have an
+#    alias in range. So limits remove solutions in pairs, and the counts are even.
+# 6. The pose may need a joint beyond its limit (in every branch, or in the branch the iteration
+#    heads for), the orientation may be unreachable at that position, or the iteration was stopped
+#    by a limit on the way. The analytic solver answers the first two: it lists the solutions and
+#    the limits each breaks; restarting from another q tests the third.
+#
+# </details>
+#
+# ## Summary
+#
+# * IK can have no solution, one, or several, and a good solver reports which.
+# * The Jacobian iteration (FK, error, Jacobian, DLS step, limits) works for any arm; α sets the
+#   rate, λ buys stability near singularities, success is confirmed by FK.
+# * A spherical wrist, as on most industrial arms, splits IK into a wrist-centre triangle and a
+#   wrist Euler-angle problem: up to 8 closed-form solutions, degenerate poses flagged.
+# * Choosing among solutions is a decision of its own: nearest, within limits, least motion.
+
+# %% [markdown]
+# ## Deep dive: the source chapter's troubleshooting table, in this solver
+#
+# *Where each of the usual remedies lives in `solve_ik` (chapter 10 reproduces the failures live); the rest of the book does not depend on it.*
+#
+# | symptom | usual cause | in this solver |
+# |---|---|---|
+# | no convergence, joints jumping about | target outside the workspace | stall detection; the message compares the distance with the reach |
+# | sudden "twitch", joints spinning | near a singularity with a plain pseudo-inverse | DLS step, λ = 0.02 by default |
+# | joint values beyond the limits | no clipping | clipping after every step; J4/J6 wrap by 2π |
+# | position right, orientation wrong | only the position Jacobian was used | `mode="pose"` stacks $J_{pos}$ and $J_{rot}$ |
+# | a stale Jacobian | kinematics not recomputed after changing qpos (chapter 3) | the arm state recomputes before every Jacobian |
+# | a different answer every run | several solutions; the start decides | warm start from the current q (the default with `data`) |
+# | overshoot, divergence | step size too large | α = 0.5 by default; try smaller |
+# | joint commands too large | a big error met near a singular start | `max_step` limits every joint's move per iteration |
+
+# %% [markdown]
+# ## Deep dive: the step size with and without the joint-speed cap
+#
+# *A measurement behind the advice on α in "Step size α and damping λ"; the rest of the book does not depend on it.*
+#
+# 150 random reachable targets, position mode, from q = 0, for three step sizes, once with the
+# default cap of 0.5 rad per joint and iteration and once without it:
+
+# %%
+alpha_targets = [chain.fk(q)[:3, 3] for q in chain.sample_q(150, np.random.default_rng(1))]
+print(f"{len(alpha_targets)} random reachable targets, position mode, from q = 0:")
+for cap in (0.5, None):
+    for a in (0.3, 0.5, 1.0):
+        runs = [solver.solve(p, q0=np.zeros(6), alpha=a, max_step=cap) for p in alpha_targets]
+        print(f"  max_step = {str(cap):<4}  α = {a}: {np.mean([r.success for r in runs]):6.1%} reached, "
+              f"median {np.median([r.iterations for r in runs]):3.0f} iterations")
+
+# %% [markdown]
+# With the cap, the step size changes how fast a target is reached more than *whether* it is;
+# without it, the full step α = 1 loses targets that the smaller steps still reach.
+#
+# ## Deep dive: the selection strategies over 500 situations
+#
+# *How much joint motion each selection strategy asks for on average; the rest of the book does not depend on it.*
+#
+# The arm at a random in-limit configuration, the next target the FK of another one, 500 times.
+# "Weighted" is the least-motion cost with the weights divided by their mean (so they are
+# dimensionless and the cost is in rad, comparable with $\|\Delta q\|$):
+
+# %%
+from armbook.studies.ch08_inverse_kinematics import compare_strategies
+
 rng = np.random.default_rng(8)
 Q_current, Q_next = chain.sample_q(500, rng), chain.sample_q(500, rng)
 results = [analytic.solve(chain.fk(q)) for q in Q_next]
+print("relative weights w_k / mean(w):", np.round(analytic.space.weights / analytic.space.weights.mean(), 2))
 print(f"{'strategy':<14} {'mean |Δq|':>10} {'mean weighted':>14} {'mean largest move':>18} {'same as nearest':>16}")
 for st in compare_strategies(results, Q_current):
     print(f"{st.strategy:<14} {st.mean_motion:8.2f} rad {st.mean_weighted:10.2f} rad {np.degrees(st.mean_largest):14.1f} deg "
           f"{st.agrees_with_nearest:15.0%}")
 
 # %% [markdown]
-# The fixed preferred configuration costs much more motion than either adaptive strategy:
-# it ignores where the arm is. Nearest and least motion usually agree; when they differ, least
+# The fixed preferred configuration costs much more motion than either adaptive strategy: it
+# ignores where the arm is. Nearest and least motion usually agree; when they differ, least
 # motion accepts a little more total joint travel to move the heavy joints less.
 #
-# ## Against the iterative solver
+# ## Deep dive: where does the iterative solver land?
 #
-# The source chapter says the iterative solver "naturally tends to the nearest solution",
-# because it starts from the current configuration. That is easy to measure: take 200 seeded
-# reachable poses, start the iterative solver (pose mode) from a random in-limit
-# configuration, and compare its answer with the analytic solution nearest that start.
+# *A test of the source chapter's claim that the iterative solver "naturally tends to the nearest solution"; the rest of the book does not depend on it.*
+#
+# The claim rests on the iteration starting from the current configuration. Take 200 seeded
+# reachable poses, start the iterative solver (pose mode) from a random in-limit configuration,
+# and compare its answer with the analytic solution nearest that start:
 
 # %%
 from armbook.studies.ch08_inverse_kinematics import landing_study
@@ -391,16 +609,23 @@ print(f"  of those that converged, nearest: {study.fraction_nearest_of_converged
 
 # %% [markdown]
 # The claim holds only in part. When the iterative solver converges, it always lands on one of
-# the analytic solutions (the "no analytic solution" row), but often not on the nearest one,
-# and many random starts do not converge at all. The iteration follows the error downhill
-# *in the tool's space*, and the path it takes through joint space is not the shortest one;
-# on the way a joint limit often stops it. Starting near the wanted solution (a warm start
-# from the previous pose, as in the live demo) is what makes "nearest" come true in practice.
+# the analytic solutions (the "no analytic solution" row), but often not on the nearest one, and
+# many random starts do not converge at all. The iteration follows the error downhill *in the
+# tool's space*, and its path through joint space is not the shortest one; on the way a joint
+# limit often stops it. Starting near the wanted solution (a warm start from the previous pose,
+# as in the live demo) is what makes "nearest" come true in practice.
 #
-# Speed: the closed form computes *all* solutions of a pose, each checked by FK, with a fixed
-# amount of arithmetic; the iteration needs a dozen or more Jacobian steps for *one*. A quick
-# timing (the benchmark `benchmarks/ik_solvers.py` does this properly over 1,000 poses, with
-# medians and 95th percentiles):
+# ## Deep dive: how much faster is the closed form?
+#
+# *What the speed claim for the closed form means on this machine, in Python; the rest of the book does not depend on it.*
+#
+# The source chapter says the analytic solution is "orders of magnitude faster" than iteration.
+# Here is what is compared: the same 100 reachable poses; the iterative solver (pose mode, from
+# q = 0, defaults) returns *one* solution after a number of Jacobian steps; `SphericalWristIK.solve`
+# returns *all* (up to 8) solutions, each verified by FK; `solve_batch` does the same for all 100
+# poses in one vectorised call. Each time is per pose, and the summary is the median (a few
+# failing iterative solves run to the stall limit and take several times longer than the rest,
+# which pulls a mean up; the mean is printed too, to show it).
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -408,20 +633,50 @@ print(f"  of those that converged, nearest: {study.fraction_nearest_of_converged
 # (nbval 0.11 obeys only a bare marker line; the line above is the one with the reason)
 import time
 
+from armbook.ik_analytic_batch import solve_batch
+
 poses = [chain.fk(q) for q in chain.sample_q(100, np.random.default_rng(2))]
-t0 = time.perf_counter()
+solver.solve(poses[0], q0=np.zeros(6), mode="pose"), analytic.solve(poses[0])  # warm-up
+t_iterative, t_analytic, iterative_runs = [], [], []
 for T in poses:
-    solver.solve(T, q0=np.zeros(6), mode="pose")
-t_iterative = (time.perf_counter() - t0) / len(poses)
-t0 = time.perf_counter()
-for T in poses:
+    t0 = time.perf_counter()
+    iterative_runs.append(solver.solve(T, q0=np.zeros(6), mode="pose"))
+    t_iterative.append(time.perf_counter() - t0)
+    t0 = time.perf_counter()
     analytic.solve(T)
-t_analytic = (time.perf_counter() - t0) / len(poses)
-print(f"iterative (pose, one solution): {t_iterative * 1e3:.2f} ms per pose")
-print(f"analytic (all solutions):       {t_analytic * 1e3:.2f} ms per pose  ({t_iterative / t_analytic:.1f}x faster)")
+    t_analytic.append(time.perf_counter() - t0)
+t0 = time.perf_counter()
+batch = solve_batch(analytic, np.array(poses))
+t_batch = (time.perf_counter() - t0) / len(poses)
+med_it, med_an = np.median(t_iterative), np.median(t_analytic)
+ok = np.array([r.success for r in iterative_runs])
+print(f"iterative, pose mode, one solution: median {med_it * 1e3:.3f} ms (mean {np.mean(t_iterative) * 1e3:.3f} ms), "
+      f"median {np.median([r.iterations for r in iterative_runs]):.0f} iterations, {ok.mean():.0%} converged")
+print(f"   converged solves: median {np.median(np.array(t_iterative)[ok]) * 1e3:.3f} ms; "
+      f"failed: median {np.median(np.array(t_iterative)[~ok]) * 1e3:.3f} ms")
+print(f"analytic, all solutions, one call per pose: median {med_an * 1e3:.3f} ms "
+      f"-> {med_it / med_an:.1f}x faster by the medians ({np.mean(t_iterative) / np.mean(t_analytic):.1f}x by the means)")
+print(f"analytic, batched ({len(poses)} poses in one call): {t_batch * 1e3:.4f} ms per pose -> {med_it / t_batch:.0f}x faster")
 
 # %% [markdown]
-# ## How many solutions does our arm really have?
+# What holds of "orders of magnitude"? Per call, in this book's Python, the closed form is only a
+# few times faster, although it does far less arithmetic (a fixed handful of square roots and
+# arctangents per branch, against a dozen or more iterations of FK, Jacobian and linear solve):
+# at these sizes both are dominated by Python's cost per call and per small array operation, not
+# by the arithmetic. Only when that overhead is shared over many poses (the batched call) does
+# the gap grow to an order of magnitude or more. The claim describes the arithmetic, which
+# compiled code would show; in Python it holds only for the batched solver, and only in part.
+#
+# `benchmarks/RESULTS.md` times the same single-call comparison (1,000 other poses, median per
+# solve, the solvers taking turns in blocks) and finds a ratio of the same size: a few times.
+# An earlier version of this cell printed a larger ratio: it divided *mean* times of two loops
+# run one after the other, so the slow failing solves counted in full and any load from other
+# processes fell on one loop only. Here the two solvers take turns on each pose and the medians
+# are compared, as in the benchmark; the ratio still moves with the machine's load.
+#
+# ## Deep dive: how many solutions does arm6 really have?
+#
+# *How the joint limits thin out the 8 branches; the rest of the book does not depend on it.*
 #
 # "Up to 8" counts the branches of the equations. How many of them the *real* arm can use
 # depends on its joint limits. Over 1,000 seeded reachable poses (FK of random in-limit
@@ -429,9 +684,9 @@ print(f"analytic (all solutions):       {t_analytic * 1e3:.2f} ms per pose  ({t_
 
 # %%
 from armbook.demos.ik import count_histogram_figure
-from armbook.studies.ch08_inverse_kinematics import solution_counts
 
-counts = solution_counts(model, n=1000, seed=4)
+census = [analytic.solve(chain.fk(q)) for q in chain.sample_q(1000, np.random.default_rng(4))]
+counts = np.array([len(r.valid) for r in census])
 histogram = np.bincount(counts, minlength=9)
 print("solutions within the limits -> number of poses:")
 for k, c in enumerate(histogram):
@@ -440,84 +695,24 @@ print(f"most: {counts.max()}, fewest: {counts.min()}, mean: {counts.mean():.2f};
 count_histogram_figure(counts)
 
 # %% [markdown]
-# All eight occur, but only for a minority of the poses, and the counts are always even. The wrist flip
-# explains the pairs: a solution and its flipped-wrist partner $(q_4 + \pi, -q_5, q_6 + \pi)$ share
-# J1..J3, J4's range is larger than a full turn, J5's range is symmetric and J6 has two full turns.
-# So the partner is within the limits exactly when the solution is, and limits always remove
-# solutions in pairs. Which joints do the removing:
+# All eight occur, but only for a minority of the poses, and the counts are always even: the
+# wrist-flip partners are within the limits together (Check yourself, question 5). Which joints
+# do the removing:
 
 # %%
 broken = {name: 0 for name in analytic.space.names}
 j2_back_over = 0
-for q in chain.sample_q(1000, np.random.default_rng(4)):
-    for s in analytic.solve(chain.fk(q)).solutions:
+for r in census:
+    for s in r.solutions:
         for name in s.limit_breaks:
             broken[name] += 1
         j2_back_over += s.shoulder == "back" and s.q[1] > analytic.space.upper[1]
+print("joint limits (deg):", {n: (round(np.degrees(lo)), round(np.degrees(hi)))
+                              for n, lo, hi in zip(analytic.space.names, analytic.space.lower, analytic.space.upper)})
 print("solutions (of all 8 branches, 1,000 poses) that break each joint's limit:", broken)
 print(f"of the J2 breaks, 'back' branches leaning back past J2's upper limit: {j2_back_over}")
 
 # %% [markdown]
-# J2 does most of it: a "back" branch leans the upper arm back over the top, and J2 may lean
-# back only 67° (forward 155°). J3, J5 (±135°) and J1 (±170°: no turret facing straight back) take
-# the rest; J4 and J6, with more than a full turn each, never cost a solution.
-#
-# ## Exercise
-#
-# Pose-mode solves from random starts often stall at a joint limit (the study above). A common
-# remedy is to **restart**: if a solve fails, try again from another random configuration. Write
-# the loop for the 200 targets of `landing_study` (the targets are `chain.fk(q)` for
-# `chain.sample_q(200, np.random.default_rng(8))`) and measure how many targets are reached with
-# at most 1, 2, 3 and 5 starts. Then use the analytic solver instead: how many of the 200 poses have
-# at least one solution within the limits? (That is the rate a perfect restart strategy could reach.)
-#
-# ## Check yourself
-#
-# 1. Why does FK always have exactly one answer and IK not?
-# 2. A position-only solve returned a $q$ different from the one that produced the target. Is
-#    that a bug?
-# 3. What does the damping λ trade, and where do you see it in the convergence plot?
-# 4. Why does a spherical wrist make a closed-form solution possible?
-# 5. What is special about a pose with $q_5 = 0$, and what does the analytic solver return there?
-# 6. Why are the solution counts on our arm always even?
-# 7. The iterative solver failed on a target that passes the reach test. Name two possible reasons,
-#    and a way to find out which.
-#
-# <details><summary>Answers</summary>
-#
-# 1. FK evaluates a function of q: one input, one output. IK inverts it, and the function is
-#    neither onto (some poses are unreachable) nor one-to-one (several q give the same pose).
-# 2. No. A position is 3 numbers and the arm has 6 joints: a 3-dimensional family of
-#    configurations reaches it. The solver returns the one its iteration runs into from the start.
-# 3. Stability against speed: a larger λ bounds the step near singular poses (never more than
-#    1/(2λ) per unit error) but slows convergence wherever a singular value is comparable to λ, as
-#    the right panel shows near the edge of the workspace.
-# 4. The wrist joints turn the tool about a fixed point, so that point's position depends on
-#    J1..J3 only. That gives a 3-joint position problem (a triangle) and then a 3-joint
-#    orientation problem (Euler angles), each solvable in closed form.
-# 5. J4 and J6 turn about the same line (wrist singularity): only $q_4 + q_6$ is determined. The
-#    solver returns one representative split (J4 from `q_hint`) and says so in its reason.
-# 6. Each solution has a flipped-wrist partner $(q_4 + \pi, -q_5, q_6 + \pi)$, and our joint ranges
-#    always contain it (J4 > 360°, J5 symmetric, J6 ±360°).
-# 7. The pose may need a joint beyond its limit (in every branch, or in the branch the iteration
-#    heads for), the orientation may be unreachable at that position, or the iteration was stopped
-#    by a limit on the way. The analytic solver answers the first two: it lists the solutions and
-#    the limits each breaks; restarting from another q tests the third.
-#
-# </details>
-#
-# ## Summary
-#
-# * IK goes from a pose to joint values; it can have no solution, one, or several, and a
-#   good solver reports which.
-# * The Jacobian iteration (FK, error, Jacobian, DLS step, clip) works for any arm. α sets the
-#   rate, λ buys stability near singularities at the cost of speed there; success is confirmed
-#   by the FK of the returned q; a stalled solve ends with a reason, never with NaN or a q
-#   outside the limits.
-# * For arm6 the spherical wrist splits IK into a wrist-centre triangle (J1..J3, law of cosines
-#   with the forearm's offset) and a wrist Euler-angle problem (J4..J6): up to 8 solutions,
-#   each checked by FK, with degenerate poses and limit breaks flagged.
-# * Choosing among solutions is a decision of its own: nearest, within limits, least motion.
-# * Measured on our arm: the iterative solver lands on the nearest analytic solution in only
-#   part of the cases, and the joint limits leave 2, 4, 6 or 8 usable solutions per pose,
-#   always an even number.
+# J2 does most of it: a "back" branch leans the upper arm back over the top, and J2 may lean back
+# only 67° (forward 155°). J3, J5 and J1 (±170°: no turret facing straight back) take the rest;
+# J4 and J6, with more than a full turn each, never cost a solution.

@@ -19,18 +19,16 @@
 # **Learning goals.** After this chapter you can
 #
 # 1. count how many joints a task leaves to spare ($n - \operatorname{rank} J$) and name what they can be used for;
-# 2. build the null-space projector $N = I - J^+J$ and check its properties;
+# 2. build the null-space projector $N = I - J^+J$ yourself and check its properties with tests that can fail;
 # 3. add a secondary objective (keep the joints away from their limits) to an IK step in two ways, and
 #    explain why adding it naively stops the tool short of the target, and by how much;
 # 4. check the source chapter's "the tip stalls about 6.5 cm from the target" on our own arm;
 # 5. move an arm through its null space with the tool held still (self-motion), and keep the tool from drifting.
 #
 # An arm is **redundant** (冗余) for a task when it has more degrees of freedom than the task
-# constrains. Asking arm6 for a tool *position* fixes three numbers with six joints; asking the
-# planar 3-link arm for a tip position in its plane fixes two numbers with three joints. The
-# spare joints give infinitely many solutions for the same target, and that is an opportunity:
-# among them, pick the one that also does something else well, such as staying away from the joint
-# limits, keeping clear of an obstacle, or moving as little as possible.
+# constrains: a tool *position* fixes three numbers, and arm6 has six joints; the planar 3-link arm's
+# tip in its plane fixes two with three joints. The same target then has infinitely many solutions,
+# and we can pick one that also does something else well, such as staying away from the joint limits.
 
 # %%
 from collections import Counter
@@ -55,20 +53,60 @@ for label, task in [("arm6, tool position", arm_task), ("planar 3-link, tip in X
           f"n - rank J over 500 random q = {dict(sorted(counts.items()))}")
 
 # %% [markdown]
-# Over 500 random configurations each, the count is always the same: three spare joint directions for
-# arm6, one for the planar arm. (At a singular configuration the rank drops and the count goes up by
-# one; random samples practically never land exactly on one.)
+# Over 500 random configurations each, the count never changes: three spare joint directions for
+# arm6, one for the planar arm. (At a singular configuration the rank drops and the count goes up;
+# random samples practically never land exactly on one.)
 #
-# One of arm6's three is special. The tool centre point lies on the axis of J6, so turning J6 spins
-# the gripper about that point without moving it: the J6 column of the position Jacobian is zero
-# in every configuration, and J6 is always in the null space. The other two spare directions
-# change with the configuration: between them they move the wrist centre over a small sphere around the
-# tool point (its radius is the distance from the wrist centre to the TCP), the first five joints all
-# taking part.
+# One of arm6's three is special: the tool centre point lies on the axis of J6, so turning J6 spins
+# the gripper without moving that point. The J6 column of the position Jacobian is zero everywhere:
 
 # %%
 J6_column = np.array([arm_task.jacobian(q)[:, 5] for q in rng.uniform(arm_task.lower, arm_task.upper, size=(200, 6))])
 print(f"largest |entry| of the J6 column of J_pos over 200 random q: below 1e-12 m/rad: {np.abs(J6_column).max() < 1e-12}")
+
+# %% [markdown]
+# ## Exercise 9.1: Spare joints
+#
+# For each task, how many independent joint motions leave it unchanged, $n - \operatorname{rank} J$?
+#
+# * (a) arm6, the tool position (3 numbers), at $q = (40, -60, 100, 30, -70, 0)$°;
+# * (b) arm6, the tool position and orientation (6 numbers), at the same $q$;
+# * (c) the same 6-number task at $q = (40, -60, 100, 30, 0, 0)$°, that is with $j_5 = 0$;
+# * (d) the planar 3-link arm, its tip in the XZ plane (2 numbers), stretched straight up at $q = 0$.
+#
+# Reason first, then confirm with `degree_of_redundancy(J)` (the Jacobians are in the solution).
+# The cell holds a typical first attempt; change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# $n - m$ (joints minus task numbers) is right only where $J$ has full rank $m$. Two of the four
+# configurations are singular: at $j_5 = 0$ two wrist axes line up, and a stretched planar arm
+# can move its tip only sideways.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# (a) 3, (b) 0, (c) 1 (the wrist singularity: J4 and J6 turn about the same line, so the 6 × 6 $J$
+# has rank 5), (d) 2 (all three columns point along $x$: rank 1).
+#
+# ```python
+# from armbook.arm import ArmState
+# arm6_state = ArmState.load("arm6")
+# counts = [degree_of_redundancy(arm_task.jacobian(np.radians([40, -60, 100, 30, -70, 0])))]
+# for q_deg in ([40, -60, 100, 30, -70, 0], [40, -60, 100, 30, 0, 0]):
+#     arm6_state.update(np.radians(q_deg))
+#     counts.append(degree_of_redundancy(arm6_state.twist_jacobian()))
+# counts.append(degree_of_redundancy(planar_task.jacobian(np.zeros(3))))
+# ```
+#
+# </details>
+
+# %%
+from armbook.exercises.ch09_redundancy import check_exercise_9_1
+
+my_spare = [3, 0, 0, 1]  # joints minus task numbers, n - m, for (a) to (d)
+print(check_exercise_9_1(my_spare))
 
 # %% [markdown]
 # ## The null space and its projector
@@ -87,15 +125,56 @@ print(f"largest |entry| of the J6 column of J_pos over 200 random q: below 1e-12
 # * $N^\top = N$: the projection is orthogonal, $Nz$ is the null-space vector *closest* to $z$;
 # * $\operatorname{rank} N = \operatorname{trace} N = n - \operatorname{rank} J$.
 #
-# `nullspace_projector` computes it with `np.linalg.pinv`. Checked at one random configuration of each arm:
+# The library's `nullspace_projector` averages its result with its transpose, so testing *its* symmetry
+# proves nothing. The cell below builds $I - J^+J$ itself, nothing symmetrised, and next to it a look-alike
+# with a common slip, $I - J^\top J$, and prints the largest entries of $JN$, $NN - N$ and $N - N^\top$:
 
 # %%
 for label, task in [("arm6", arm_task), ("planar 3-link", planar_task)]:
     q = rng.uniform(task.lower, task.upper)
     J = task.jacobian(q)
-    N = nullspace_projector(J)
-    print(f"{label:<14} |J N| < 1e-12: {np.abs(J @ N).max() < 1e-12}, |N N - N| < 1e-12: {np.abs(N @ N - N).max() < 1e-12}, "
-          f"N symmetric: {np.array_equal(N, N.T)}, trace N = {np.trace(N):.6f}")
+    N_raw = np.eye(task.n) - np.linalg.pinv(J) @ J  # I - J⁺J, computed here, not symmetrised
+    look_alike = np.eye(task.n) - J.T @ J            # the slip: Jᵀ in place of J⁺
+    for name, M in [("I - J⁺J", N_raw), ("I - JᵀJ", look_alike)]:
+        print(f"{label:<14} {name}: max|J N| = {np.abs(J @ M).max():.0e}, max|N N - N| = {np.abs(M @ M - M).max():.0e}, "
+              f"max|N - Nᵀ| = {np.abs(M - M.T).max():.0e}, trace = {np.trace(M):.3f}")
+
+# %% [markdown]
+# For $I - J^+J$ all three are round-off and the trace is the number of spare directions: it does not
+# move the tool, it is a projection, and an orthogonal one (a real test here: $J^+J$ is symmetric only
+# because $J^+$ is the right pseudo-inverse). The look-alike is exactly symmetric for any $J$, so symmetry
+# alone shows nothing; it fails the other two tests by orders of magnitude.
+#
+# ## Exercise 9.2: A self-motion direction
+#
+# The planar 3-link arm stands at $q = (20, -50, 80)$°. Its tip task has one spare direction. Find the
+# **unit** joint direction $\Delta q$ with $\Delta q_1 > 0$ that does not move the tip ($J\,\Delta q = 0$).
+# The cell holds a first attempt; change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Project any joint vector that has a null-space part, e.g. $z = (1, 0, 0)$, with $N$ at this $q$,
+# then divide by the norm. `planar_task.jacobian` expects radians.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# q_ex = np.radians(EXERCISE_9_2["q_deg"])
+# dq_self = nullspace_projector(planar_task.jacobian(q_ex)) @ np.array([1.0, 0.0, 0.0])
+# dq_self /= np.linalg.norm(dq_self)          # about (0.547, -0.824, -0.148)
+# ```
+#
+# </details>
+
+# %%
+from armbook.exercises.ch09_redundancy import EXERCISE_9_2, check_exercise_9_2
+
+q_ex = np.array(EXERCISE_9_2["q_deg"])  # (20, -50, 80) deg
+dq_self = nullspace_projector(planar_task.jacobian(q_ex)) @ np.array([1.0, 0.0, 0.0])
+dq_self /= np.linalg.norm(dq_self)
+print(check_exercise_9_2(dq_self))
 
 # %% [markdown]
 # ## Two ways to add a secondary objective
@@ -114,27 +193,57 @@ for label, task in [("arm6", arm_task), ("planar 3-link", planar_task)]:
 # | naive | $\Delta q = \Delta q_{DLS} + b$ | $J\Delta q = J\Delta q_{DLS} + J b$: the bias moves the tool too |
 # | projected | $\Delta q = \Delta q_{DLS} + N b$ | $J\Delta q = J\Delta q_{DLS}$: the bias cannot move the tool |
 #
-# Both are written as `step=` hooks for `solve_ik` (`naive_bias`, `projected_bias`, which bind the joint
-# limits, $k$ and λ). `solve_ik` multiplies whatever the hook returns by its step fraction α. At one
-# configuration, how much each step moves the tool compared with the plain DLS step:
+# ## Write it yourself: N = I − J⁺J and the projected bias step
+#
+# Both pieces fit in a few lines of numpy: the projector from the pseudo-inverse, and the step as the
+# DLS step plus the projected bias. The check runs your two functions next to the library's
+# (`nullspace_projector`, `projected_bias_step`) on 60 random configurations of each arm, with a random
+# error $e$ for each, and reports the largest difference or the first cases where they differ. Then
+# break it on purpose: add the bias outside the projector (`dq_dls + b`) and run the cell again; the check
+# says where the steps part and recognises the naive step.
 
 # %%
-from armbook.redundancy import joint_centring_bias, naive_bias_step, projected_bias_step
+from armbook.exercises.ch09_redundancy import compare_nullspace
+
+
+def my_projector(J: np.ndarray) -> np.ndarray:
+    # N = I - J⁺J (n x n, dimensionless)
+    J_pinv = np.linalg.pinv(J)
+    return np.eye(J.shape[1]) - J_pinv @ J
+
+
+def my_step(J, e, q, lower, upper, k=0.05, lam=0.02) -> np.ndarray:
+    # Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e + N k (q_c - q)   (rad)
+    dq_dls = J.T @ np.linalg.solve(J @ J.T + lam**2 * np.eye(J.shape[0]), e)
+    q_centre = 0.5 * (lower + upper)
+    b = k * (q_centre - q)
+    return dq_dls + my_projector(J) @ b
+
+
+print(compare_nullspace(my_projector, my_step))
+
+# %% [markdown]
+# In `solve_ik` both steps enter as `step=` hooks (`naive_bias`, `projected_bias`, which bind the joint
+# limits, $k$ and λ); `solve_ik` multiplies whatever the hook returns by its step fraction α. At one
+# configuration, how much each step moves the tool compared with the plain DLS step (the projected one
+# is your `my_step`):
+
+# %%
+from armbook.redundancy import joint_centring_bias, naive_bias_step
 from armbook.singularity import dls_step
 
 lower, upper = arm_task.lower, arm_task.upper
 q = np.radians([40.0, -60.0, 100.0, 30.0, -70.0, 0.0])
 J, e = arm_task.jacobian(q), np.array([0.02, -0.01, 0.03])  # a 3.7 cm error to remove
 b = joint_centring_bias(q, lower, upper)
-for name, dq in [("naive", naive_bias_step(J, e, q, lower, upper)), ("projected", projected_bias_step(J, e, q, lower, upper))]:
+for name, dq in [("naive", naive_bias_step(J, e, q, lower, upper)), ("projected", my_step(J, e, q, lower, upper))]:
     extra = J @ dq - J @ dls_step(J, e, 0.02)
     print(f"{name:<10} |J Δq - J Δq_DLS| = {np.linalg.norm(extra) * 1000:7.3f} mm per unit step "
           f"(|J b| = {np.linalg.norm(J @ b) * 1000:.3f} mm); joint step |Δq - Δq_DLS| = {np.degrees(np.linalg.norm(dq - dls_step(J, e, 0.02))):.2f} deg")
 
 # %% [markdown]
-# The naive step adds exactly $J b$ to the tool motion; the projected step adds nothing measurable
-# (its $J N b$ is round-off), even though it still changes the joints, here by a little more than half as
-# much as the naive one.
+# The naive step adds exactly $J b$ to the tool motion; the projected step adds nothing measurable,
+# though it still changes the joints, by a little more than half as much as the naive one.
 #
 # ### Where the naive sum comes to rest
 #
@@ -145,17 +254,48 @@ for name, dq in [("naive", naive_bias_step(J, e, q, lower, upper)), ("projected"
 # $$e^* = -(J J^\top + \lambda^2 I)\,(J^+)^\top b \;\approx\; -J b \qquad (\sigma \gg \lambda).$$
 #
 # The tool rests about $|J b| = k\,|J (q_c - q)|$ from the target: proportional to the gain, and
-# **independent of α**, which scales both parts of the step alike. More iterations do not help; the
-# error is not shrinking any more, it is in balance. (If the project wrote the update as
-# $q \leftarrow q + \alpha\,\Delta q_{DLS} + b$, with the bias outside α, the balance is at $|J b| / \alpha$.)
+# **independent of α**, which scales both parts of the step alike. More iterations do not help: the
+# error has stopped shrinking because the two parts balance.
 #
+# ## Exercise 9.3: Where the naive sum rests
+#
+# The naive iteration on arm6 ($k = 0.05$, λ = 0.02, α = 0.5) has come to rest at
+# $q = (-30, -40, 120, -20, 50, 90)$°. How far from its target is the tool, in **cm**? The cell holds a
+# first attempt; change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# At rest $e^* \approx -J b$ with $b = k\,(q_c - q)$ in rad: the distance is a tool-space length, so $J$
+# must turn the joint-space bias into metres. Does α appear in the balance?
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# ```python
+# rest_cm = 100 * np.linalg.norm(J_ex @ b_ex)  # about 2.48 cm; α does not enter
+# ```
+#
+# The exact $e^*$ of the formula above (`naive_equilibrium_error`) is a little larger, because
+# λ > 0; the checker accepts both.
+#
+# </details>
+
+# %%
+from armbook.exercises.ch09_redundancy import EXERCISE_9_3, check_exercise_9_3
+
+q_rest_ex = np.radians(EXERCISE_9_3["q_deg"])
+J_ex, b_ex = arm_task.jacobian(q_rest_ex), joint_centring_bias(q_rest_ex, lower, upper)
+rest_cm = 100 * np.linalg.norm(b_ex)  # the size of the bias, in "cm"
+print(check_exercise_9_3(rest_cm))
+
+# %% [markdown]
 # ## Measured on arm6: one target
 #
 # The settings for everything on arm6 below: position mode, start $q_0 = 0$, λ = 0.02, α = 0.5,
 # $k$ = 0.05, tolerance 0.1 mm, at most 300 iterations, and `stall_iter = 300`, which switches
-# the stall test off so that the naive iteration runs on to its resting point instead of being stopped
-# when it stops improving. `RecordingStep` wraps a hook and keeps every iterate, because `solve_ik`
-# returns its *best* configuration, not its last.
+# the stall test off so that the naive iteration runs on to its resting point. `RecordingStep` wraps a
+# hook and keeps every iterate, because `solve_ik` returns its *best* configuration, not its last.
 
 # %%
 from armbook.ik import IKSolver
@@ -185,18 +325,11 @@ iteration_figure(runs, {name: [limit_margin(q, lower, upper) for q in qs] for na
                  equilibrium=predicted)
 
 # %% [markdown]
-# The plain DLS iteration and the projected one lie on top of each other on the left: the null-space
-# term does not disturb the task at all, and both converge in the same number of iterations. The naive
-# iteration first heads for the target too, because the DLS step is large while the error is, then
-# levels off where the prediction says, about 7 cm away for this target (one of the worse ones, as the next
-# section shows), and stays there until the iteration limit.
-#
-# The right panel is the secondary objective, the smallest limit margin of each iterate (defined
-# properly below: 0 when a joint is at a limit, 0.5 when every joint is centred). In the first few
-# iterations, while the steps are large, all three run a joint into a limit and off it again. After
-# that the naive bias holds a better margin (it is allowed to give up the task for it); the projected
-# one gains only a little on the plain iteration before the solve ends. That second observation
-# matters, and we come back to it below.
+# On the left, the plain DLS iteration and the projected one lie on top of each other: the null-space
+# term does not disturb the task. The naive iteration first heads for the target too, then levels off
+# where the prediction says, about 7 cm away for this target, and stays there. The right panel is the
+# secondary objective, the smallest limit margin of each iterate (0 when a joint is at a limit, 0.5 when
+# every joint is centred); the naive bias holds a better margin only by giving up the task.
 #
 # ## Measured on arm6: 200 targets
 #
@@ -230,15 +363,135 @@ distance_distribution_figure({name: v.final for name, v in study.items()}, chapt
 #
 # * **The naive sum never reaches a target** (0 of 200). It rests a few centimetres away: a median of
 #   about 3.5 cm and a 90th percentile under 6 cm, with the worst target near 8 cm. The chapter's 6.5 cm
-#   is within that range but near its upper end: only 4 % of our targets rest farther than that. The
-#   returned configurations are somewhat closer (the iteration passed nearer the target on its way to
-#   the resting point), but none is within tolerance.
+#   is within that range but near its upper end: only 4 % of our targets rest farther than that.
 # * **The projected sum reaches every target that the plain solver reaches**, in the same number of
 #   iterations; the one target it misses is the one the plain solver misses too.
 #
-# The resting distance is $k\,|J(q_c - q)|$, so it depends on the arm (link lengths, limits, where the
-# targets are), on the gain, and on how the update is written, but not on α. A small table on the first
-# 100 targets:
+# The deep dives after the Summary measure how the resting distance depends on the gain and on how the
+# update is written, how far the projected bias really moves the joints from their limits, the planar
+# arm's single spare joint, and the source chapter's advice for "a different IK answer every time".
+#
+# ## Self-motion: moving the joints, not the tool
+#
+# **Self-motion** (自运动) is joint motion in the null space: the arm changes shape while the tool stays
+# put. The obvious way to compute it is to integrate $\dot q = N(q)\,z$ in small steps,
+#
+# $$q_{k+1} = q_k + h\, d_k, \qquad d_k = \frac{N(q_k)\, d_{k-1}}{\|N(q_k)\, d_{k-1}\|},$$
+#
+# with $d_0$ from a chosen direction $z$ ($s = kh$ is the joint travel in rad). But $J d_k = 0$ holds only
+# to first order:
+#
+# $$p(q + h d) = p(q) + h\,\underbrace{J d}_{=0} + \tfrac{h^2}{2}\, d^\top \nabla^2 p\; d + O(h^3),$$
+#
+# so each step moves the tip by about $\tfrac{h^2}{2}\kappa$, with $\kappa$ the curvature of $p(q)$ along
+# $d$ (m/rad²), and the $s/h$ steps of a path add up to about $s\,h\,\kappa/2$, first order in $h$.
+# The cure is one position-IK (Newton) step after every null-space step,
+# $q \leftarrow q + J^+\,(p_{hold} - p(q))$, which leaves a remainder of the order of the square of the
+# (already small) error. `SelfMotion.path` does both, with and without the correction:
+
+# %%
+from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
+
+q_start = planar.key("folded").qpos.copy()  # the model's "folded" keyframe
+p_hold = planar_task.tip(q_start)
+print(f"planar 3-link from q = {q_start} rad, tip held at ({p_hold[0]:.3f}, {p_hold[1]:.3f}) m")
+d = planar_task.projector(q_start) @ SELF_MOTION_DIRECTION
+d /= np.linalg.norm(d)
+for h in (0.2, 0.1, 0.05):
+    print(f"  one step of h = {h:<4} rad along N z: tip moves {np.linalg.norm(planar_task.tip(q_start + h * d) - p_hold) * 1000:7.4f} mm")
+for h in (0.1, 0.05, 0.02, 0.01):
+    pure = planar_task.path(q_start, SELF_MOTION_DIRECTION, h=h, s_max=2 * np.pi, correct=False)
+    fixed = planar_task.path(q_start, SELF_MOTION_DIRECTION, h=h, s_max=2 * np.pi, correct=True)
+    print(f"  path with h = {h:<4} rad over s in [{pure.s[0]:5.2f}, {pure.s[-1]:4.2f}]: largest drift {pure.drift.max() * 1000:6.2f} mm "
+          f"with N z steps alone, {fixed.drift.max():.0e} m with the correction")
+print(f"  the corrected path with h = 0.01 ends at s = {fixed.s[0]:.2f} ({fixed.stops[0]}) and s = {fixed.s[-1]:.2f} ({fixed.stops[1]})")
+
+# %% [markdown]
+# One step: halving $h$ quarters the tip's motion (second order). A whole path: halving $h$ halves the drift
+# (first order), from about 2 cm down to a few millimetres, while the corrected path stays at micrometres
+# for the coarsest step and at nanometres or below for the small ones. The paths end where a joint reaches
+# its limit: j2 one way and j3 the other. The same on arm6, whose null space for the tool position has
+# three dimensions, following the direction that starts as J1 alone, for 3 rad each way:
+
+# %%
+q_arm = np.radians([10.0, -30.0, 40.0, 10.0, -50.0, 0.0])
+for correct in (False, True):
+    path = arm_task.path(q_arm, np.eye(6)[0], h=0.02, s_max=3.0, correct=correct)
+    print(f"arm6, h = 0.02 rad, s in [{path.s[0]:.1f}, {path.s[-1]:.1f}] rad, correction {'on ' if correct else 'off'}: "
+          f"largest drift {path.drift.max():.0e} m")
+
+# %% [markdown]
+# ## Live demo: self-motion of the planar arm
+#
+# Drag `s` to move the arm along its null space from the start (grey); the tip stays on the orange
+# sphere (the star in the drawing). The path is integrated with **your** `my_projector`, so an edit there
+# shows up here. j2 moves on a circle about the base, j3 on a circle about the tip. The right plot is the
+# tip's drift, with the correction (green) and with $N z$ steps alone (red, also the red cross). The
+# pre-rendered scrubber below the demo moves `s` over the whole path.
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# why: a live widget (nbval cannot compare widget views)
+from armbook.demos.redundancy import self_motion_explorer
+
+explorer = self_motion_explorer(projector=my_projector)
+s_slider = explorer.controls["s"]
+explorer.offline("s", np.linspace(s_slider.min, s_slider.max, 25), title="Self-motion of the planar 3-link arm (tip held)")
+explorer
+
+# %% [markdown]
+# ## Check yourself
+#
+# 1. A 7-axis arm is asked for a full tool pose (position and orientation). How many redundant degrees of
+#    freedom does it have? And arm6 asked for a position and the tool's pointing direction (but not the roll
+#    about it)?
+# 2. Why does running the naive iteration for more iterations, or with a different α, not bring the tool
+#    to the target?
+# 3. $J N = 0$ exactly. Why does integrating $q \leftarrow q + hNz$ still move the tip, and why does one
+#    position-IK step after each null-space step fix it?
+# 4. At the configuration above, the projected step changed the joints by 2.68° against the naive 4.71°.
+#    Which part of $b$ did the projection remove, and why exactly that part?
+# 5. The J6 column of arm6's position Jacobian is zero everywhere. What does that say about J6 and the
+#    null space of the position task?
+#
+# <details><summary>Answers</summary>
+#
+# 1. 7 − 6 = 1. A pointing direction is 2 numbers (a unit vector), so position + direction is 5: 6 − 5 = 1,
+#    and that spare direction is the roll about the tool axis.
+# 2. The iteration is not slow, it is in balance: it stops where the DLS step exactly cancels the bias,
+#    $\Delta q_{DLS}(e^*) = -b$, i.e. with the tool about $|J b|$ from the target. α scales both terms, so it changes
+#    how fast the balance is reached, not where it is.
+# 3. $J$ is the first derivative only: a straight step of length $h$ along the null space leaves the curved set of
+#    configurations that hold the tip, by about $\tfrac{h^2}{2}\kappa$ per step, and the steps add up. The Newton
+#    step $J^+(p_{hold} - p)$ removes that error to first order, leaving only a remainder of the order of its square.
+# 4. The row-space part $J^+J\,b$, the only part of $b$ that moves the tool ($J\,Nb = 0$, $J\,J^+Jb = Jb$). Because
+#    the split is orthogonal, $|b|^2 = |Nb|^2 + |J^+Jb|^2$: what is left is the null-space part, closest to $b$.
+# 5. J6 does not move the tool point at all (the point lies on J6's axis), so the unit vector along J6 is in the null
+#    space at every configuration: one of arm6's three spare directions for a position task is always the tool roll.
+#
+# </details>
+#
+# ## Summary
+#
+# * A task done with $n$ joints leaves $n - \operatorname{rank} J$ redundant directions: 3 for arm6's tool
+#   position, 1 for the planar 3-link arm's tip in its plane, more at a singular configuration. Among the
+#   infinitely many solutions, a secondary objective picks one.
+# * $N = I - J^+J$ projects onto the null space: $JN = 0$, $N^2 = N$, $N^\top = N$, rank $n - \operatorname{rank}J$.
+#   Symmetry alone proves nothing ($I - J^\top J$ is symmetric too); $JN = 0$ and $NN = N$ are the tests that can fail.
+# * Adding the centring bias $b = k(q_c - q)$ to the DLS step **naively** makes it fight the task: the tool rests
+#   about $|Jb|$ from the target, independent of α. On arm6 with $k = 0.05$ that is a median of about 3.5 cm over
+#   200 targets (worst about 8 cm), no target reached; the chapter's 6.5 cm lies near the top of our range.
+# * The **projected** bias $N b$ leaves the task step untouched and reaches every target the plain solver reaches.
+# * Self-motion by $q \leftarrow q + hNz$ drifts, by $O(h^2)$ per step and $O(h)$ over a path, because $J$ is only
+#   the first derivative; one position-IK correction per step keeps the tool still to nanometres.
+#
+# ## Deep dive: the gain, α, and the chapter's 6.5 cm
+#
+# *How the naive resting distance depends on the gain, the step fraction and how the update is written;
+# the rest of the book does not depend on it.*
+#
+# The resting distance is $k\,|J(q_c - q)|$, so doubling $k$ should double it and α should not change it.
+# A small table on the first 100 targets:
 
 # %%
 print(f"{'naive variant':<42} {'last: median':>13} {'p90':>6} {'max':>6}")
@@ -253,16 +506,21 @@ for label, changes in rows:
 
 # %% [markdown]
 # Doubling $k$ doubles the resting distance; changing α leaves it where it is. The last row is
-# suggestive: if the bias is added after the step fraction, the balance is at $|Jb|/\alpha$, twice as
-# far for α = 0.5 (the same as $k = 0.1$), and the *median* on our arm becomes 6.6 cm, the chapter's
-# figure. The source does not say how its update was written, nor over which targets it measured, so
-# this is a possible explanation, not a finding.
+# suggestive: if the update is written $q \leftarrow q + \alpha\,\Delta q_{DLS} + b$, with the bias
+# outside the step fraction, the balance is at $|Jb|/\alpha$, twice as far for α = 0.5 (the same as
+# $k = 0.1$), and the *median* on our arm becomes 6.6 cm, the chapter's figure. The source does not say
+# how its update was written, nor over which targets it measured, so this is a possible explanation, not a
+# finding.
 #
-# ## How far from the limits?
+# ## Deep dive: how far from the limits?
 #
-# The point of the bias is the joint limits. As a measure, take for each joint the distance to the
-# nearer limit as a fraction of its range, and then the smallest over the joints: 0 means some joint is
-# at a limit, 0.5 that every joint is centred (`limit_margin`). For the answers above:
+# *Whether the projected bias actually moves the joints away from their limits in a normal solve, and
+# two ways to get more of it; the rest of the book does not depend on it.*
+#
+# The measure is `limit_margin`: for each joint the distance to the nearer limit as a fraction of its
+# range, then the smallest over the joints (0 at a limit, 0.5 when every joint is centred). For the 200
+# answers above, and for the projected answers after `SelfMotion.settle`, which goes on applying
+# $q \leftarrow q + N(q)\,b(q)$ for 100 more steps, each followed by a correction that holds the tool:
 
 # %%
 reached = study["projected"].success
@@ -285,18 +543,12 @@ margin_figure(margins)
 # The projected bias keeps the task exact, but within a normal solve it barely moves the joints away
 # from the limits: the median margin goes from 0.146 to 0.148. The reason is time. Each iteration removes
 # only a fraction $\alpha k = 0.025$ of the null-space part of the offset from the centre (a time
-# constant of 40 iterations), and the solve stops after about 15, when the *task* has converged. The
-# secondary objective is never asked whether it is done. (The naive bias scores better on this measure
-# only because it is allowed to leave the target.)
-#
-# `SelfMotion.settle` keeps going where the solver stopped: 100 more steps
-# $q \leftarrow q + N(q)\,b(q)$, each followed by a correction that holds the tool (see self-motion below).
-# That is what the projected term was meant to do. It helps, but on arm6 less than one might hope: the median
-# margin rises from 0.146 to 0.163 and the 10th percentile from 0.048 to 0.064, and answers with a joint at a
-# limit remain. The bias minimises the squared distance from the centres *summed* over the joints, not the
-# worst joint's margin, and the null space of a position task is only three of the six directions; a joint
-# that the task itself needs near its limit stays there. A larger gain is the other way to give the objective
-# more effect per iteration; it leaves the task alone, so the success rate cannot suffer:
+# constant of 40 iterations), and the solve stops after about 15, when the *task* has converged. Settling
+# helps, but on arm6 less than one might hope: the median margin rises to 0.163 and the 10th percentile
+# from 0.048 to 0.064, and answers with a joint at a limit remain. The bias minimises the squared distance
+# from the centres *summed* over the joints, not the worst joint's margin, and a joint that the task itself
+# needs near its limit stays there. A larger gain is the other way to give the objective more effect per
+# iteration; it leaves the task alone, so the success rate cannot suffer:
 
 # %%
 for k in (0.05, 0.2, 0.5):
@@ -309,10 +561,13 @@ for k in (0.05, 0.2, 0.5):
 # and improves the margins about as much as settling does in the median (0.162 against 0.163), a little less
 # in the tail (0.059 against 0.064).
 #
-# ## The planar 3-link arm: one spare joint
+# ## Deep dive: the planar 3-link arm's one spare joint
 #
-# With one spare degree of freedom the picture is easy to see. 40 seeded targets for the planar arm's tip,
-# from the start $q_0 = (0.5, -1.0, 1.0)$ rad, the same λ, α, $k$ and iteration limits:
+# *The three variants on the planar arm, where one spare joint makes the effect easy to see; the rest of
+# the book does not depend on it.*
+#
+# 40 seeded targets for the planar arm's tip, from the start $q_0 = (0.5, -1.0, 1.0)$ rad, the same λ, α,
+# $k$ and iteration limits:
 
 # %%
 from armbook.demos.redundancy import planar_configurations_figure
@@ -350,13 +605,15 @@ planar_configurations_figure(
 # there. Over the 40 targets the projected bias raises the median margin from 0.128 to 0.162, and settling
 # to 0.216: with one spare joint and narrow, lopsided ranges for j2 and j3, the effect is larger than on arm6.
 #
-# ## "A different answer every time": start bias and null-space bias
+# ## Deep dive: "a different answer every time"
 #
-# The source chapter's troubleshooting table says: when IK returns a different solution each time, add
-# a start bias (iterate from the current configuration) or a null-space bias. For a redundant task the two
-# act on different things. The start picks the *family* of solutions the iteration falls into; within a
-# family, the solutions are joined by self-motion, and a null-space bias that is allowed to settle picks
-# one member: the one its objective prefers. Eight random starts for one target of each arm:
+# *The source chapter's advice for an IK that returns a different solution each time, tested on both arms;
+# the rest of the book does not depend on it.*
+#
+# The advice: add a start bias (iterate from the current configuration) or a null-space bias. For a redundant
+# task the two act on different things. The start picks the *family* of solutions the iteration falls into;
+# within a family, the solutions are joined by self-motion, and a null-space bias that is allowed to settle
+# picks one member: the one its objective prefers. Eight random starts for one target of each arm:
 
 # %%
 for label, model, task, p_target in [("planar 3-link", planar, planar_task, np.array([0.35, 0.0, 0.45])),
@@ -372,137 +629,9 @@ for label, model, task, p_target in [("planar 3-link", planar, planar_task, np.a
         print(f"    settled: q = {np.array(q)} deg, smallest limit margin {limit_margin(np.radians(q), task.lower, task.upper):.2f}")
 
 # %% [markdown]
-# The planar arm's answers all collapse onto one configuration: its self-motion for this target is a
+# The planar arm's seven answers all collapse onto one configuration: its self-motion for this target is a
 # single connected curve within the limits, and the centring objective has one best point on it. arm6's
 # eight answers collapse onto four. Some of them differ by the base turned round (J1) or by the elbow, and
 # self-motion cannot take the arm from one such family to another; others may be separate local optima of
-# the objective. Either way, settling removes most of the arbitrariness but not all: the start still
-# decides which of the few answers you get, so for repeatable answers keep the warm start as well.
-#
-# ## Self-motion: moving the joints, not the tool
-#
-# **Self-motion** (自运动) is joint motion in the null space: the arm changes shape while the tool stays
-# put. The obvious way to compute it is to integrate $\dot q = N(q)\,z$ in small steps,
-#
-# $$q_{k+1} = q_k + h\, d_k, \qquad d_k = \frac{N(q_k)\, d_{k-1}}{\|N(q_k)\, d_{k-1}\|},$$
-#
-# with $d_0$ from a chosen direction $z$, and each direction taken from the previous one so that the path
-# goes on smoothly (the parameter $s = kh$ is the joint travel in rad). But $J d_k = 0$ is only the first
-# order. Expanding the tip position,
-#
-# $$p(q + h d) = p(q) + h\,\underbrace{J d}_{=0} + \tfrac{h^2}{2}\, d^\top \nabla^2 p\; d + O(h^3),$$
-#
-# so each step moves the tip by about $\tfrac{h^2}{2}\kappa$, with $\kappa$ the curvature of $p(q)$ along
-# $d$ (m/rad²): the null space of $J(q)$ is tangent to the set of configurations that hold the tip, and a
-# straight step along a tangent leaves a curved set. Over a path of length $s$ there are $s/h$ steps, and the
-# drift adds up to about $s\,h\,\kappa/2$: first order in $h$, so smaller steps shrink it but never remove it.
-# The cure is to pull the tip back after every step with one position-IK (Newton) step,
-# $q \leftarrow q + J^+\,(p_{hold} - p(q))$, which removes the error to first order and leaves a remainder of
-# the order of the square of the (already small) error. `SelfMotion.path` does both, with and without
-# the correction:
-
-# %%
-from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
-
-q_start = planar.key("folded").qpos.copy()  # the model's "folded" keyframe
-p_hold = planar_task.tip(q_start)
-print(f"planar 3-link from q = {q_start} rad, tip held at ({p_hold[0]:.3f}, {p_hold[1]:.3f}) m")
-d = planar_task.projector(q_start) @ SELF_MOTION_DIRECTION
-d /= np.linalg.norm(d)
-for h in (0.2, 0.1, 0.05):
-    print(f"  one step of h = {h:<4} rad along N z: tip moves {np.linalg.norm(planar_task.tip(q_start + h * d) - p_hold) * 1000:7.4f} mm")
-for h in (0.1, 0.05, 0.02, 0.01):
-    pure = planar_task.path(q_start, SELF_MOTION_DIRECTION, h=h, s_max=2 * np.pi, correct=False)
-    fixed = planar_task.path(q_start, SELF_MOTION_DIRECTION, h=h, s_max=2 * np.pi, correct=True)
-    print(f"  path with h = {h:<4} rad over s in [{pure.s[0]:5.2f}, {pure.s[-1]:4.2f}]: largest drift {pure.drift.max() * 1000:6.2f} mm "
-          f"with N z steps alone, {fixed.drift.max():.0e} m with the correction")
-print(f"  the corrected path with h = 0.01 ends at s = {fixed.s[0]:.2f} ({fixed.stops[0]}) and s = {fixed.s[-1]:.2f} ({fixed.stops[1]})")
-
-# %% [markdown]
-# One step: halving $h$ quarters the tip's motion (second order). A whole path: halving $h$ halves the drift
-# (first order), from about 2 cm down to a few millimetres, while the corrected path stays at a few
-# micrometres for the coarsest step and at nanometres for the small ones (the correction leaves a remainder
-# of the order of the square of the per-step error, so it shrinks much faster with $h$). The paths end where
-# a joint reaches its limit: j2 one way and j3 the other. The same on arm6, whose null space for the tool
-# position has three dimensions, following the direction that starts as J1 alone, for 3 rad each way:
-
-# %%
-q_arm = np.radians([10.0, -30.0, 40.0, 10.0, -50.0, 0.0])
-for correct in (False, True):
-    path = arm_task.path(q_arm, np.eye(6)[0], h=0.02, s_max=3.0, correct=correct)
-    print(f"arm6, h = 0.02 rad, s in [{path.s[0]:.1f}, {path.s[-1]:.1f}] rad, correction {'on ' if correct else 'off'}: "
-          f"largest drift {path.drift.max():.0e} m")
-
-# %% [markdown]
-# ## Live demo: self-motion of the planar arm
-#
-# Drag `s` to move the arm along its null space from the start configuration (grey). The path was
-# integrated once when the demo was built, both ways until a joint limit, so each slider position is just
-# a stored configuration, and coming back to the same `s` gives exactly the same pose. The tip stays on
-# the orange sphere (the star in the drawing). The left drawing shows the paths of the j2 and j3 axes along
-# the whole self-motion: j2 can only move on a circle about the base, j3 on a circle about the tip. The
-# right plot is the tip's drift along the path, with the correction (green) and with $N z$ steps alone
-# (red); the red cross in the drawing is where the uncorrected path has carried the tip by then (a few
-# millimetres from the star, so mostly hidden under it), and the readout prints both drifts. The pre-rendered scrubber below the demo moves `s` over the whole path.
-
-# %%
-# NBVAL_IGNORE_OUTPUT
-# why: a live widget (nbval cannot compare widget views)
-from armbook.demos.redundancy import self_motion_explorer
-
-explorer = self_motion_explorer()
-s_slider = explorer.controls["s"]
-explorer.offline("s", np.linspace(s_slider.min, s_slider.max, 25), title="Self-motion of the planar 3-link arm (tip held)")
-explorer
-
-# %% [markdown]
-# ## Check yourself
-#
-# 1. A 7-axis arm is asked for a full tool pose (position and orientation). How many redundant degrees of
-#    freedom does it have? And arm6 asked for a position and the tool's pointing direction (but not the roll
-#    about it)?
-# 2. Why does running the naive iteration for more iterations, or with a different α, not bring the tool
-#    to the target?
-# 3. $J N = 0$ exactly. Why does integrating $q \leftarrow q + hNz$ still move the tip, and why does one
-#    position-IK step after each null-space step fix it?
-# 4. In a normal IK solve with the projected bias, the joints hardly move away from their limits. Why, and
-#    what are two ways to get more of the secondary objective without giving up the task?
-# 5. The J6 column of arm6's position Jacobian is zero everywhere. What does that say about J6 and the
-#    null space of the position task?
-#
-# <details><summary>Answers</summary>
-#
-# 1. 7 − 6 = 1. A pointing direction is 2 numbers (a unit vector), so position + direction is 5: 6 − 5 = 1,
-#    and that spare direction is the roll about the tool axis.
-# 2. The iteration is not slow, it is in balance: it stops where the DLS step exactly cancels the bias,
-#    $\Delta q_{DLS}(e^*) = -b$, i.e. with the tool about $|J b|$ from the target. α scales both terms, so it changes
-#    how fast the balance is reached, not where it is.
-# 3. $J$ is the first derivative only: a straight step of length $h$ along the null space leaves the curved set of
-#    configurations that hold the tip, by about $\tfrac{h^2}{2}\kappa$ per step, and the steps add up. The Newton
-#    step $J^+(p_{hold} - p)$ removes that error to first order, leaving only a remainder of the order of its square.
-# 4. Each iteration moves only a fraction $\alpha k$ (here 2.5 %) of the null-space offset, and the solve stops as soon
-#    as the task is within tolerance (about 15 iterations). Keep iterating in the null space after convergence with
-#    the tool held (`settle`), or use a larger gain in the projected term (it does not disturb the task).
-# 5. J6 does not move the tool point at all (the point lies on J6's axis), so the unit vector along J6 is in the null
-#    space at every configuration: one of arm6's three spare directions for a position task is always the tool roll.
-#
-# </details>
-#
-# ## Summary
-#
-# * A task of rank $m$ done with $n$ joints leaves $n - m$ redundant directions: 3 for arm6's tool position,
-#   1 for the planar 3-link arm's tip in its plane. Among the infinitely many solutions, a secondary objective picks one.
-# * $N = I - J^+J$ projects onto the null space: $JN = 0$, $N^2 = N$, $N^\top = N$, rank $n - \operatorname{rank}J$.
-# * Adding the centring bias $b = k(q_c - q)$ to the DLS step **naively** makes it fight the task: the tool rests
-#   about $|Jb|$ from the target, independent of α. On arm6 with $k = 0.05$ that is a median of about 3.5 cm over
-#   200 targets (worst about 8 cm), no target reached; the chapter's 6.5 cm lies near the top of our range (and
-#   matches our median if the bias is added outside the step fraction α).
-# * The **projected** bias $N b$ leaves the task step untouched and reaches every target the plain solver reaches,
-#   but in a solve that stops at the tolerance it has little time to act. Settling in the null space afterwards
-#   (tool held), or a larger gain, moves the joints further from the limits: modestly on arm6, clearly on the
-#   planar arm.
-# * A start bias picks the family of solutions; a settled null-space bias picks one member of a family, which makes
-#   the answer far less dependent on the start (one answer instead of seven for the planar arm, four instead of
-#   eight for arm6).
-# * Self-motion by $q \leftarrow q + hNz$ drifts, by $O(h^2)$ per step and $O(h)$ over a path, because $J$ is only
-#   the first derivative; one position-IK correction per step keeps the tool still to nanometres.
+# the objective. Settling removes most of the arbitrariness but not all: the start still decides which of
+# the few answers you get, so for repeatable answers keep the warm start as well.

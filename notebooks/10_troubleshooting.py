@@ -19,16 +19,15 @@
 # **Learning goals.** After this chapter you can
 #
 # 1. recognise the seven classic inverse-kinematics failures by their symptoms;
-# 2. reproduce each of them on purpose, and measure it;
+# 2. reproduce them on purpose, and measure them;
 # 3. apply the fix and show with numbers that it works;
-# 4. debug a failing IK call with a five-step checklist instead of by guessing.
+# 4. diagnose a failing IK run from its numbers with a five-step checklist instead of by guessing.
 #
-# Every row of this gallery has the same shape: the **symptom** as you would meet it, made to
-# happen live on the book's arms (the 6-axis `arm6` with its `end_effector` site, and the
-# 3-link planar arm with its `tip`); the **cause**; and the **fix**, applied and measured. The
-# broken versions use `naive_ik` from `armbook.troubleshooting`: the IK loop as it is usually
-# first written, $q \leftarrow q + \alpha\,J^{+} e$ with no clipping, no step limit and no
-# stall test. The fixes are what `armbook.ik.solve_ik` (chapter 8) already does.
+# Each row shows the **symptom**, made to happen live on the book's arms (`arm6` with its
+# `end_effector` site, the 3-link planar arm with its `tip`); the **cause**; and the **fix**,
+# applied and measured. The broken versions use `naive_ik` from `armbook.troubleshooting`, the
+# IK loop as first written, $q \leftarrow q + \alpha\,J^{+} e$ with no clipping, no step limit
+# and no stall test. The fixes are what `armbook.ik.solve_ik` (chapter 8) already does.
 #
 # | Row | Symptom | Cause | Fix |
 # |---|---|---|---|
@@ -93,10 +92,9 @@ error_figure({"plain pseudo-inverse loop, target out of reach":
 # ### Fix
 #
 # Screen the target before solving. The quick distance test of chapter 4 needs a base point
-# and the link lengths; `reach_bound` reads both from the model: the J2 axis (it stays put
-# whatever J1 does) and the fixed distances from there along the chain to the tool. A target
-# farther than their sum is certainly unreachable. The solver, given the target anyway, stops
-# by itself and says why:
+# and the link lengths; `reach_bound` reads both from the model (the J2 axis, which stays put
+# whatever J1 does, and the fixed distances from there to the tool). A target farther than
+# their sum is certainly unreachable. Given it anyway, the solver stops and says why:
 
 # %%
 print("shoulder (J2 anchor):", p_shoulder, "m; link lengths from the model:", np.round(lengths, 4), "m")
@@ -111,9 +109,7 @@ print(f"best attempt {result.residual:.4f} m from the target; no configuration c
 
 # %% [markdown]
 # The best attempt is the arm stretched towards the target, close to the smallest miss
-# possible, and the message says why no better exists. Only the joints that move the tool in
-# the arm's vertical plane took part in the jumping (J2, J3, J5 in the plot): the target lies in
-# that plane.
+# possible, and the message says why no better exists.
 #
 # ## Row 2: the arm twitches
 #
@@ -142,8 +138,7 @@ print("error (m):             ", " ".join(f"{e:.3f}" for e in pinv_run.error))
 #
 # Near a singularity a direction of tool motion is almost lost: the Jacobian stretches it by a
 # tiny singular value σ, and the pseudo-inverse divides by σ (chapter 7). One centimetre along
-# that direction becomes a joint step of many turns, the tip is thrown across the workspace, and
-# the loop has to recover from there.
+# it becomes many turns of the joints, and the tip is thrown across the workspace.
 #
 # ### Fix
 #
@@ -189,8 +184,8 @@ except JointRangeError as err:
 #
 # Nothing in the loop knows about the limits, and MuJoCo does not complain either: kinematics
 # (`mj_kinematics`, `mj_forward`) computes the pose of any `qpos` you give it, and the limits act
-# only as constraint forces during simulation. Only a check against the ranges, such as
-# `check_q`, notices. A real controller would refuse the command, or the arm would hit its end stop.
+# only as constraint forces during simulation. Only a range check such as `check_q` notices; a
+# real arm would refuse the command or hit its end stop.
 #
 # ### Fix
 #
@@ -252,54 +247,14 @@ print(f"orientation error: {deg(np.linalg.norm(orientation_error(T_goal[:3, :3],
 # %% [markdown]
 # ## Row 5: a stale or all-zero Jacobian
 #
-# ### Symptom
+# **Symptom.** After new joint values go into `data.qpos`, `mj_jacSite` silently returns the
+# Jacobian of the *old* configuration (on a brand-new `MjData`, one of all zeros, the case the
+# source chapter's table names), and the loop steps in directions that belong to another pose.
 #
-# Set new joint values and ask MuJoCo for the Jacobian straight away, with plain `mujoco` calls,
-# first on an `MjData` that was computed once before (every `load` runs `mj_forward` at q = 0),
-# then on a brand-new one:
-
-# %%
-q_new = np.radians([10.0, -20.0, 30.0, 40.0, -50.0, 60.0])
-
-
-def jac_site(model, data):  # mj_jacSite as MuJoCo gives it: nothing recomputed
-    return np.vstack(site_jacobian(model, data, "end_effector", recompute=False))
-
-
-model, used = load("arm6")
-J_at_zero = jac_site(model, used)
-used.qpos[:6] = q_new
-J_stale = jac_site(model, used)
-reference = mujoco.MjData(model)
-reference.qpos[:6] = q_new
-mujoco.mj_forward(model, reference)
-J_true = jac_site(model, reference)
-brand_new = mujoco.MjData(model)
-brand_new.qpos[:6] = q_new
-print(f"used MjData:  differs from the true Jacobian by up to {np.abs(J_stale - J_true).max():.3f}, "
-      f"from the q = 0 one by {np.abs(J_stale - J_at_zero).max():.1e}")
-print(f"brand-new MjData: all zeros? {not jac_site(model, brand_new).any()}")
-
-# %% [markdown]
-# ### Cause
+# **Fix.** Recompute before reading: `mujoco.mj_forward(model, data)` (or `mj_kinematics` +
+# `mj_comPos`, which `site_jacobian` runs by default). [Chapter 3](03_forward_kinematics.ipynb#Pitfall:-stale-results-after-changing-qpos)
+# teaches this pitfall and measures it.
 #
-# `mj_jacSite` computes nothing from `qpos`. It combines what earlier stages stored in `data`: the
-# site position (`mj_kinematics`) and each dof's motion axis with the subtree centres of mass
-# (`mj_comPos`). On an `MjData` that went through the pipeline once, forgetting the update gives
-# the Jacobian of the **old** configuration, silently; only a brand-new `MjData` gives the
-# all-zero matrix that the source chapter's table describes (chapters 3 and 6 measured the same).
-#
-# ### Fix
-#
-# Recompute before reading: `mujoco.mj_forward(model, data)`, or the minimal pair of
-# `mj_kinematics` and `mj_comPos`, which is what `site_jacobian` runs by default (`recompute=True`):
-
-# %%
-for label, d in (("used", used), ("brand-new", brand_new)):
-    J = np.vstack(site_jacobian(model, d, "end_effector", IKSolver(model).joints))
-    print(f"site_jacobian on the {label} MjData: differs from mj_forward's by {np.abs(J - J_true).max():.1e}")
-
-# %% [markdown]
 # ## Row 6: a different answer from every start
 #
 # ### Symptom
@@ -321,17 +276,17 @@ for q in distinct_configurations(converged):
 # %% [markdown]
 # ### Cause
 #
-# A 6-axis arm has up to eight solutions for one pose (shoulder front or back, elbow up or down,
-# wrist flipped or not; chapter 8 finds them all in closed form), and for a position alone a
-# whole family. The iteration goes downhill from wherever it starts and lands on whichever
-# solution is in that direction.
+# A 6-axis arm has up to eight solutions for one pose (shoulder, elbow and wrist each two ways;
+# chapter 8 finds them all in closed form), and for a position alone a whole family. The
+# iteration goes downhill from wherever it starts and lands on whichever solution is in that
+# direction.
 #
 # ### Fix
 #
-# Start from where the arm *is* (a warm start, what `solve_ik` does by default when you pass it
-# the arm's `MjData`). Say the arm currently stands in the "back" configuration and the next
-# target is the same pose 2 cm higher. A cold start from zeros swings the whole arm round; the
-# warm start moves it a little, and picks the solution the closed form calls nearest:
+# Start from where the arm *is* (a warm start, `solve_ik`'s default when you pass it the arm's
+# `MjData`). Say the arm stands in the "back" configuration and the next target is the same pose
+# 2 cm higher. A cold start from zeros swings the whole arm round; the warm start moves it a
+# little, to the solution the closed form calls nearest:
 
 # %%
 from armbook.so3 import angle_difference
@@ -353,10 +308,8 @@ print(f"warm start = closed-form '{nearest.branch}' (nearest to the current q): 
       f"{np.abs(angle_difference(warm.q, nearest.q)).max() < 1e-6}")
 
 # %% [markdown]
-# For a position-only task, where the extra joints leave a whole family of answers, the other
-# remedy is a null-space bias: a step term that pulls towards preferred joint values without
-# moving the tool (`solve_ik`'s `step` argument takes such a step). [Chapter 9](09_redundancy.ipynb)
-# measures both remedies on this arm.
+# For a position-only task the other remedy is a null-space bias towards preferred joint values;
+# [chapter 9](09_redundancy.ipynb) measures both remedies on this arm.
 #
 # ## Row 7: the iteration oscillates
 #
@@ -379,16 +332,16 @@ print("α = 1, last errors (m):", " ".join(f"{e:.3f}" for e in by_alpha[1.0].his
 # ### Cause
 #
 # The step $\Delta q$ solves the *linearised* problem, $\Delta x \approx J\,\Delta q$, which holds only
-# for small steps. Far from the target, with the arm turning through large angles, the full step
-# overshoots; here it lands in a cycle of three configurations that repeat for ever (the last
-# errors above repeat in threes), and α = 0.5 does no better. On our arms a too-large step shows
-# up as such a cycle, never as an error that grows without bound: the tool cannot get farther
-# from the target than the arm's reach allows, so "divergence" means an error that never settles.
+# for small steps. Far from the target the full step overshoots; here it lands in a cycle of three
+# configurations (the last errors above repeat in threes), and α = 0.5 does no better. The error
+# cannot grow without bound, since the tool never gets farther from the target than the reach
+# allows: on our arms "divergence" means an error that never settles, or a stall against a limit.
 #
 # ### Fix
 #
 # Take a fraction of the step (α between 0.1 and 0.3), or keep α and limit how far any joint may
-# move in one iteration (`max_step`, 0.5 rad by default in `solve_ik`):
+# move in one iteration (`max_step`, 0.5 rad by default in `solve_ik`). (A deep dive at the end
+# measures both on the 6-axis arm.)
 
 # %%
 capped = planar_solver.solve(low_target, q0=q_bent, alpha=1.0, max_step=0.5)
@@ -398,28 +351,12 @@ error_figure({"planar arm, max_step off": {f"α = {a}": r.history for a, r in by
              tol=1e-4)
 
 # %% [markdown]
-# On the 6-axis arm the same thing happens less often, and with the default step limit hardly at
-# all. Over 100 random reachable targets from q = 0 (chapter 8 measures this over more):
-
-# %%
-targets = [chain.fk(q)[:3, 3] for q in chain.sample_q(100, np.random.default_rng(10))]
-for a, cap in ((1.0, None), (0.2, None), (1.0, 0.5)):
-    reached = np.mean([solver.solve(p, q0=np.zeros(6), alpha=a, max_step=cap).success for p in targets])
-    print(f"arm6, α = {a}, max_step = {cap}: {reached:.0%} reached")
-
-# %% [markdown]
-# So on the 6-axis arm the full step fails only with the step limit switched off, which is why
-# this row shows the failure on the planar arm; with `solve_ik`'s default limit, α = 1 reached as
-# many of these targets as α = 0.2.
-
-# %% [markdown]
 # ## The IK debugging checklist
 #
-# When an IK call fails or behaves strangely, go through these five questions in order; each
-# links to the row above that shows it.
+# When an IK call fails or behaves strangely, ask these five questions in order:
 #
-# 1. **Is the target inside the workspace?** Compare its distance from the base with the sum of
-#    the link lengths before solving; an out-of-reach target can only fail ([row 1](#Row-1:-no-convergence,-the-joints-jump)).
+# 1. **Is the target inside the workspace?** Compare its distance from the shoulder with the sum
+#    of the link lengths; an out-of-reach target can only fail ([row 1](#Row-1:-no-convergence,-the-joints-jump)).
 # 2. **Is the current configuration close to singular?** Look at the smallest singular value of
 #    the Jacobian: a tiny one means some tool direction costs huge joint motion ([row 2](#Row-2:-the-arm-twitches)).
 # 3. **Is the step damped?** A plain pseudo-inverse explodes near a singularity; damped least
@@ -429,10 +366,107 @@ for a, cap in ((1.0, None), (0.2, None), (1.0, 0.5)):
 # 5. **Are the joint limits enforced?** Clip after every step, or the answer may be one the arm
 #    cannot take ([row 3](#Row-3:-joint-values-beyond-the-limits)).
 #
-# Two more belong on the list for this book's arm: a pose target needs the full 6-row Jacobian
-# ([row 4](#Row-4:-right-position,-wrong-orientation)), and any Jacobian must come from kinematics
+# Two more belong on the list: a pose target needs the full 6-row Jacobian
+# ([row 4](#Row-4:-right-position,-wrong-orientation)), and a Jacobian must come from kinematics
 # recomputed for the current joint values ([row 5](#Row-5:-a-stale-or-all-zero-Jacobian)).
 #
+# ## Exercise 10.1: name the failure from its numbers
+#
+# Five recorded runs of the plain loop `naive_ik` (position targets, the Jacobian recomputed at
+# every iterate). For each the next cell prints the settings, the target's distance from the
+# shoulder against the reach, σ_min (at the start and the smallest met), the error and the
+# largest joint step per iteration, and the joints outside their limits at the end. Name the
+# gallery row (1 to 7) whose *cause* explains each case; a row may explain several. The stored
+# answer takes each symptom at face value: change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Take each case through the checklist in order: the quick distance test first (distance against
+# reach), then σ_min at the start, then whether the error settles, then the limits. A run can show
+# one row's symptom and have another row's cause: an arm stretching towards a target it cannot
+# reach passes close to a singularity on the way.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# * A: row 7. The target is within reach, σ_min stays at 0.103 m/rad, and the error alternates
+#   between about 0.57 and 0.74 m without settling: the full step overshoots into a cycle.
+# * B: row 1. 0.963 m from the shoulder, beyond the 0.900 m reach: the errors bounce because no
+#   step can land; DLS is already in use and no α or λ helps.
+# * C: row 2. σ_min = 0.00025 m/rad at the start, and the first pseudo-inverse step turns a 2 cm
+#   error into more than a metre, and the loop has to find its way back. DLS fixes it.
+# * D: row 3. It converges smoothly, with j2 outside its limits: clip after every step.
+# * E: row 1. 0.748 m from the shoulder of arm6, beyond its 0.657 m reach; the twitches and the
+#   joints beyond their limits are what a plain loop does with an impossible target.
+#
+# ```python
+# my_diagnosis = {"A": 7, "B": 1, "C": 2, "D": 3, "E": 1}
+# ```
+#
+# </details>
+
+# %%
+from armbook.exercises.ch10_troubleshooting import check_exercise_10_1, diagnosis_traces
+
+for trace in diagnosis_traces().values():
+    print(trace)
+
+# %%
+my_diagnosis = {"A": 1,   # it never converges: out of reach?
+                "B": 7,   # the error bounces about: step too large?
+                "C": 7,   # one huge jump: step too large?
+                "D": 3,   # converged, j2 outside its limits
+                "E": 2}   # a 855-degree jump: a singularity, so raise λ?
+print(check_exercise_10_1(my_diagnosis))
+
+# %% [markdown]
+# ## Exercise 10.2: repair the call, or say it cannot be repaired
+#
+# The planar arm starts at $q_0$ = (0.2, 0.3, 0.9) rad and is sent to two targets, P and Q, by the
+# solver with its step limit off: `run_settings(label, alpha, lam)` calls
+# `planar_solver.solve(target, q0=q0, alpha=alpha, lam=lam, max_step=None)`. With α = 1 both
+# fail (next cell). For each target choose α in (0, 1] and, if you like, λ (m/rad, default 0.02)
+# that make the call converge, or answer `None` if no setting can; the checker runs them. The
+# stored answer is a typical first try: change it and run the cell again.
+#
+# <details><summary>Hint</summary>
+#
+# Screen both targets with the quick distance test before tuning anything (`reach_bound(planar,
+# "tip")` gives the shoulder and the lengths). For a reachable target, shrink α until the call
+# converges; λ only damps the steps.
+#
+# </details>
+#
+# <details><summary>Solution</summary>
+#
+# P passes the quick test and converges with a smaller step, α = 0.2 for instance; larger steps
+# throw the arm against the limits of j2 and j3, where it stalls. Q lies beyond the reach, so no
+# setting gets closer than about 2 cm (the gap between its distance and the reach): the answer is
+# `None`, and the fix is to screen such targets before solving.
+#
+# ```python
+# bound = reach_bound(planar, "tip")
+# for label in ("P", "Q"):
+#     print(label, quick_distance_test(EXERCISE_10_2[label], bound.p_world, bound.lengths))
+# my_settings = {"P": {"alpha": 0.2}, "Q": None}
+# ```
+#
+# </details>
+
+# %%
+from armbook.exercises.ch10_troubleshooting import EXERCISE_10_2, check_exercise_10_2, run_settings
+
+for label in ("P", "Q"):
+    r = run_settings(label, alpha=1.0)
+    print(f"{label} = {EXERCISE_10_2[label]} m, α = 1: {r.reason} after {r.iterations} iterations, {r.residual:.3f} m away")
+
+# %%
+my_settings = {"P": {"alpha": 0.5, "lam": 0.1},   # half the step, five times the damping
+               "Q": {"alpha": 0.5, "lam": 0.1}}   # or None, if no setting can converge
+print(check_exercise_10_2(my_settings))
+
+# %% [markdown]
 # ## Check yourself
 #
 # 1. A target passes the quick distance test and the solver still fails. Is the test wrong?
@@ -456,7 +490,7 @@ for a, cap in ((1.0, None), (0.2, None), (1.0, 0.5)):
 # 4. The Jacobian gets the three rotational rows (3 x 6 becomes 6 x 6), and the error gets the
 #    missing rotation, axis times angle, next to the position error.
 # 5. That the Jacobian is computed for the current `qpos`: `mj_forward` (or `mj_kinematics` and
-#    `mj_comPos`) after every change. A stale Jacobian looks perfectly normal.
+#    `mj_comPos`) after every change. A stale Jacobian looks perfectly normal (chapter 3).
 # 6. Small steps from a start near one solution stay in its basin. A large move of the target, a
 #    joint limit in the way or a singularity between start and goal can send it elsewhere.
 #
@@ -464,13 +498,38 @@ for a, cap in ((1.0, None), (0.2, None), (1.0, 0.5)):
 #
 # ## Summary
 #
-# * An unreachable target makes a plain loop jump about; screen it with the quick distance test
-#   (link lengths read from the model) and let the solver fail with a reason.
+# * An unreachable target makes a plain loop jump about; screen it with the quick distance test.
 # * Near a singularity the pseudo-inverse commands whole turns; damped least squares (λ = 0.02)
 #   keeps every step bounded.
 # * A loop that does not clip returns joint values the arm cannot take; clip after every step.
 # * Position-only IK leaves the orientation to chance; the full pose needs the 6 x 6 Jacobian.
-# * `mj_jacSite` reads stored stages: recompute (`mj_forward`, or `mj_kinematics` + `mj_comPos`)
-#   after every change of `qpos`, or the Jacobian is stale (or, on a brand-new `MjData`, zero).
+# * Recompute the kinematics after every change of `qpos`, or the Jacobian is stale (chapter 3).
 # * Several solutions are normal; a warm start from the current configuration picks the nearby one.
 # * A full step can overshoot into a cycle; a smaller α or a per-joint step limit cures it.
+# * Read a failing run's numbers in the checklist's order: a symptom of one row (a twitch, a
+#   bouncing error) can have the cause of another (a target out of reach).
+
+# %% [markdown]
+# ## Deep dive: the step size on the 6-axis arm
+#
+# *How often the full step fails on arm6, with and without the step limit; row 7 shows the failure on the planar arm, and nothing later depends on this measurement.*
+#
+# Over 100 random reachable targets from q = 0 (chapter 8 measures this over more):
+
+# %%
+targets = [chain.fk(q)[:3, 3] for q in chain.sample_q(100, np.random.default_rng(10))]
+reached = {}
+for a, cap in ((1.0, None), (0.2, None), (1.0, 0.5)):
+    reached[a, cap] = sum(solver.solve(p, q0=np.zeros(6), alpha=a, max_step=cap).success for p in targets)
+    print(f"arm6, α = {a}, max_step = {cap}: {reached[a, cap]} of {len(targets)} reached")
+full_capped, small = reached[1.0, 0.5], reached[0.2, None]
+verdict = (f"as many of these targets as α = 0.2 without it ({small})" if full_capped == small else
+           f"{abs(full_capped - small)} {'more' if full_capped > small else 'fewer'} of these targets than "
+           f"α = 0.2 without it ({full_capped} against {small})")
+print(f"with solve_ik's default step limit, α = 1 reached {verdict}")
+
+# %% [markdown]
+# On these targets the full step fails only with the step limit switched off (the first line
+# against the third), which is why row 7 shows the failure on the planar arm. The last line,
+# worded from the counts, compares the full step under the default limit with the small step
+# α = 0.2 without one.

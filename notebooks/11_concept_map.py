@@ -124,6 +124,39 @@ Markdown(markdown_table(GLOSSARY))
 print(check_entries(CONCEPTS + GLOSSARY))
 
 # %% [markdown]
+# ## Further reading
+#
+# The source chapter closes with four directions for further reading. Here they are with what
+# each is good for once you have finished this book:
+#
+# * **B. Siciliano, L. Sciavicco, L. Villani, G. Oriolo, *Robotics: Modelling, Planning and
+#   Control* (Springer, 2009).** The classic engineering textbook. Chapter 2 is kinematics (DH
+#   frames, the standard convention this book uses in chapter 3), chapter 3 differential
+#   kinematics and statics, with kinematic singularities in section 3.3 and the inverse
+#   kinematics algorithms of our chapters 7 and 8. Read it for the derivations behind chapters
+#   3 to 8, and for the closed-form solutions of many arm classes.
+# * **K. M. Lynch, F. C. Park, *Modern Robotics: Mechanics, Planning, and Control* (Cambridge
+#   University Press, 2017; free preprint and videos on the authors' site).** The same
+#   material through screw theory and the exponential map, the view behind `armbook.so3`.
+#   Chapter 5, velocity kinematics and statics, is the companion to our chapters 6 and 7: space
+#   and body Jacobians, manipulability and force ellipsoids, singularities.
+# * **A note on the damped least-squares method.** The source chapter points to a short
+#   lecture note on DLS. The method itself goes back to C. W. Wampler (1986) and to Y. Nakamura
+#   and H. Hanafusa (1986); S. R. Buss, *Introduction to Inverse Kinematics with Jacobian
+#   Transpose, Pseudoinverse and Damped Least Squares methods* (2004), is a readable survey that
+#   compares the steps of our chapter 7 and discusses how to choose λ.
+# * **The MuJoCo documentation** (mujoco.readthedocs.io): the *Modeling* chapter for MJCF
+#   (bodies, joints, sites, keyframes: chapter 1), and the *Computation* and *API* chapters for
+#   what `mj_kinematics`, `mj_jacSite` and friends compute (chapters 3 and 6).
+#
+# Two more that this book leans on: J. J. Craig, *Introduction to Robotics: Mechanics and
+# Control* (Pearson, 4th ed. 2017), where the modified DH convention of chapter 3 comes from; and
+# the IK libraries that `benchmarks/compare.py` measures armbook against (dm_control's
+# `inverse_kinematics`, mink, ikpy), whose source code is short enough to read after chapter 8.
+#
+# Web addresses move; search for the titles.
+
+# %% [markdown]
 # ## Check yourself
 #
 # 1. The arm6 model has six arm joints, yet `model.nv` is larger. What else counts?

@@ -1,12 +1,24 @@
-"""DH transforms and the DH table derived from the arm6 model; the exercise-2 self-check."""
+"""DH transforms, the DH table derived from the arm6 model, and the modified (Craig) form of it."""
 
 import math
 
 import numpy as np
 import pytest
 
-from armbook.dh import DHRow, DHTable, dh_frames_world, dh_table_from_model, dh_transform, fk_dh, fk_dh_world
-from armbook.exercises.ch03_forward_kinematics import EXERCISE_1, check_exercise_1
+from armbook.dh import (
+    DHRow,
+    DHTable,
+    ModifiedDHRow,
+    ModifiedDHTable,
+    dh_frames_world,
+    dh_table_from_model,
+    dh_transform,
+    fk_dh,
+    fk_dh_world,
+    fk_modified_dh_world,
+    modified_dh_table,
+    modified_dh_transform,
+)
 from armbook.fk import KinematicChain, fk_mujoco
 from armbook.planar import fk_2link
 from armbook.frames import make_transform
@@ -165,46 +177,94 @@ def test_unknown_site_raises():
         dh_table_from_model(model, "flange")
 
 
-# --- exercise 2 -------------------------------------------------------------------------------
+# --- the modified (Craig) convention ----------------------------------------------------------
 
 
-def test_exercise_2_right_answers():
-    truth = fk_2link(np.radians(EXERCISE_1["q_deg"]), EXERCISE_1["L1"], EXERCISE_1["L2"])
-    for answer in (truth, truth.round(4), truth.round(3), (0.2897, 0.5019)):  # the last: rounded parts added
-        feedback = check_exercise_1(answer)
-        assert feedback.all_correct, str(feedback)
-        assert "(0.2121, 0.2121)" in str(feedback) and "(0.0776, 0.2898)" in str(feedback)
+def test_modified_dh_transform_is_its_definition():
+    for a, alpha, d, theta in RNG.uniform(-3, 3, size=(200, 4)):
+        expected = (make_transform(rot_x(alpha), np.zeros(3)) @ _trans([a, 0, 0]) @ make_transform(rot_z(theta), np.zeros(3))
+                    @ _trans([0, 0, d]))
+        np.testing.assert_allclose(modified_dh_transform(a, alpha, d, theta), expected, atol=1e-14)
 
 
-@pytest.mark.parametrize("answer,words", [
-    ((0.0621, 0.4719), ["q2 alone"]),
-    ((0.5019, 0.2898), ["sin and cos are swapped"]),
-    ((0.4504, -0.0703), ["as degrees"]),
-    ((0.5517, 0.2039), ["2 common slips", "as degrees", "q2 alone"]),
-    ((0.2121, 0.2121), ["end of link 1 only"]),
-    ((289.78, 501.86), ["millimetres"]),
-    ((0.1, 0.1), ["none of the usual slips"]),
-])
-def test_exercise_2_wrong_answers_say_why(answer, words):
-    feedback = check_exercise_1(answer)
-    assert not feedback.all_correct
-    text = str(feedback)
-    assert "WRONG" in text and "(0.2898, 0.5019)" in text
-    for w in words:
-        assert w in text
+def test_the_two_orders_differ():
+    # same four numbers, other order: not the same transform (unless a, alpha or theta vanish)
+    assert np.abs(modified_dh_transform(0.3, 0.5, 0.2, 0.7) - dh_transform(0.3, 0.5, 0.2, 0.7)).max() > 0.1
 
 
-def test_exercise_2_tolerance():
-    assert not check_exercise_1((0.2898 + 0.002, 0.5019)).all_correct
-    assert check_exercise_1((0.2898 + 0.002, 0.5019), tol=0.005).all_correct
+def test_modified_table_of_arm6_shifts_a_and_alpha_one_row_down(arm6):
+    _, _, _, table = arm6
+    mod = modified_dh_table(table)
+    assert [r.joint for r in mod.rows] == [r.joint for r in table.rows]
+    assert (mod.rows[0].a_prev, mod.rows[0].alpha_prev) == (0.0, 0.0)
+    for i in range(1, 6):
+        assert (mod.rows[i].a_prev, mod.rows[i].alpha_prev) == (table.rows[i - 1].a, table.rows[i - 1].alpha)
+    assert [(r.d, r.theta_offset) for r in mod.rows] == [(r.d, r.theta_offset) for r in table.rows]
+    expected = [(0, 0, 0.22, 0), (90, 0, 0, 90), (0, 0.26, 0, 0), (-90, 0.03, -0.28, 0), (90, 0, 0, 0), (-90, 0, -0.115, 0)]
+    got = [(math.degrees(r.alpha_prev), r.a_prev, r.d, math.degrees(r.theta_offset)) for r in mod.rows]
+    np.testing.assert_allclose(got, expected, atol=1e-12)
+    assert "alpha_(i-1)" in str(mod) and "-0.1150" in str(mod)
 
 
-@pytest.mark.parametrize("bad", [(0.29,), (0.29, 0.5, 0.0), (float("nan"), 0.5), "0.29, 0.50"])
-def test_exercise_2_bad_answers_raise(bad):
-    with pytest.raises((ValueError, TypeError)):
-        check_exercise_1(bad)
+def test_modified_dh_equals_standard_dh_and_mujoco(arm6):
+    model, data, chain, table = arm6
+    mod = modified_dh_table(table)
+    for q in chain.sample_q(300, RNG):
+        T_mujoco = fk_mujoco(model, data, chain, q)
+        np.testing.assert_allclose(fk_modified_dh_world(mod, q), T_mujoco, atol=1e-12)
+        np.testing.assert_allclose(fk_modified_dh_world(mod, q), fk_dh_world(table, q), atol=1e-12)
 
 
-def test_exercise_2_bad_tolerance_raises():
-    with pytest.raises(ValueError, match="tol"):
-        check_exercise_1((0.29, 0.5), tol=0.0)
+def test_modified_frame_i_sits_on_joint_i(arm6):
+    # Craig's placement: z_i of modified frame i is joint i's own axis
+    model, data, chain, table = arm6
+    mod = modified_dh_table(table)
+    q = chain.sample_q(1, RNG)[0]
+    fk_mujoco(model, data, chain, q)
+    T = mod.T_world_dh0
+    for row, value, joint in zip(mod.rows, q, chain.joints):
+        T = T @ row.transform(value)
+        k = model.joint(joint.name).id
+        np.testing.assert_allclose(T[:3, 2], data.xaxis[k], atol=1e-12)
+        gap = data.xanchor[k] - T[:3, 3]
+        assert np.linalg.norm(gap - (gap @ T[:3, 2]) * T[:3, 2]) < 1e-12
+
+
+def test_a_last_row_with_a_and_alpha_moves_into_the_tool_transform():
+    table = DHTable((DHRow(0.3, 0.0, 0.0), DHRow(0.25, 0.4, 0.1)), np.eye(4), np.eye(4))
+    mod = modified_dh_table(table)
+    np.testing.assert_allclose(mod.T_dhn_site, _trans([0.25, 0, 0]) @ make_transform(rot_x(0.4), np.zeros(3)), atol=1e-15)
+    for q in RNG.uniform(-3, 3, size=(20, 2)):
+        np.testing.assert_allclose(fk_modified_dh_world(mod, q), fk_dh(table, q), atol=1e-14)
+
+
+def test_the_planar_arm_in_the_modified_convention():
+    model, data = load("planar_3link")
+    chain = KinematicChain.from_model(model, "tip")
+    mod = modified_dh_table(dh_table_from_model(model, "tip"))
+    for q in chain.sample_q(50, RNG):
+        np.testing.assert_allclose(fk_modified_dh_world(mod, q), fk_mujoco(model, data, chain, q), atol=1e-12)
+
+
+def test_standard_rows_read_as_modified_give_another_arm(arm6):
+    _, _, chain, table = arm6
+    misread = ModifiedDHTable(tuple(ModifiedDHRow(r.a, r.alpha, r.d, r.theta_offset) for r in table.rows),
+                              table.T_world_dh0, table.T_dhn_site, table.joints)
+    assert np.linalg.norm(fk_modified_dh_world(misread, np.zeros(6))[:3, 3] - chain.fk(np.zeros(6))[:3, 3]) > 0.1
+
+
+def test_modified_dh_rejects_bad_input(arm6):
+    _, _, _, table = arm6
+    mod = modified_dh_table(table)
+    with pytest.raises(ValueError, match="alpha_prev"):
+        modified_dh_transform(0.1, float("nan"), 0.0, 0.0)
+    with pytest.raises(TypeError, match="a_prev"):
+        modified_dh_transform("0.1", 0.0, 0.0, 0.0)
+    with pytest.raises(TypeError, match="table"):
+        modified_dh_table(mod)
+    with pytest.raises(TypeError, match="table"):
+        fk_modified_dh_world(table, np.zeros(6))
+    with pytest.raises(ValueError, match="6 joint values"):
+        fk_modified_dh_world(mod, np.zeros(5))
+    with pytest.raises(JointRangeError, match="j2"):
+        fk_modified_dh_world(mod, [0, 2.0, 0, 0, 0, 0])

@@ -261,3 +261,21 @@ def test_landing_study_small(arm6):
     study = landing_study(model, 12, seed=5)
     assert study.n == 12 and study.nearest + study.other + study.failed + study.unmatched == 12
     assert study.unmatched == 0
+
+
+def test_compare_strategies_weights_are_dimensionless(arm6):
+    """The weighted motion uses the least-motion weights divided by their mean: in rad, not √kg·rad."""
+    from armbook.studies.ch08_inverse_kinematics import compare_strategies
+
+    ik = arm6[2]
+    rng = np.random.default_rng(11)
+    Q_current, Q_next = ik.chain.sample_q(20, rng), ik.chain.sample_q(20, rng)
+    results = [ik.solve(ik.chain.fk(q)) for q in Q_next]
+    stats = {st.strategy: st for st in compare_strategies(results, Q_current)}
+    w = ik.space.weights / ik.space.weights.mean()
+    picks = [select_solution(r, q, "nearest") for r, q in zip(results, Q_current)]
+    expected = np.mean([np.sqrt(np.sum(w * (p.q - q) ** 2)) for p, q in zip(picks, Q_current)])
+    assert stats["nearest"].mean_weighted == pytest.approx(expected, rel=1e-12)
+    assert ik.space.weights.mean() > 1.0  # with the raw weights in kg the figure would be larger
+    raw = np.mean([np.sqrt(np.sum(ik.space.weights * (p.q - q) ** 2)) for p, q in zip(picks, Q_current)])
+    assert raw > stats["nearest"].mean_weighted

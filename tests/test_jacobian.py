@@ -11,8 +11,8 @@ import armbook  # noqa: F401  (GL backend before mujoco)
 import mujoco
 
 from armbook.fk import KinematicChain
-from armbook.exercises.ch06_jacobian import exercise_3_q, check_exercise_3, exercise_3_reference
-from armbook.jacobian import ellipse_outline, linearisation_error, manipulability, numeric_jacobian, numeric_pose_jacobian, site_jacobian, task_rows
+from armbook.exercises.ch06_jacobian import exercise_6_1_q, exercise_6_1_reference
+from armbook.jacobian import body_jacobian, ellipse_outline, force_ellipsoid, joint_torques, linearisation_error, manipulability, numeric_jacobian, numeric_pose_jacobian, site_jacobian, task_rows
 from armbook.studies.ch06_jacobian import dof_columns, first_crossing, load_with_body_first, optimal_step
 from armbook.so3 import rot_axis
 from armbook.joints import scalar_joints, set_q
@@ -52,7 +52,7 @@ def test_planar_arm_jacobian_has_a_zero_y_row_and_constant_rotation():
 
 def test_site_jacobian_recomputes_a_changed_qpos():
     model, data = load("planar_3link")
-    data.qpos[:3] = exercise_3_q()  # no mj_forward: the state is stale
+    data.qpos[:3] = exercise_6_1_q()  # no mj_forward: the state is stale
     stale, _ = site_jacobian(model, data, "tip", recompute=False)
     fresh, _ = site_jacobian(model, data, "tip")
     reference = mujoco.MjData(model)
@@ -166,8 +166,8 @@ def test_optimal_steps():
 def test_linearisation_error_grows_linearly():
     model, _ = load("planar_3link")
     chain = KinematicChain.from_model(model, "tip")
-    q = np.array(exercise_3_q())
-    J = exercise_3_reference()
+    q = np.array(exercise_6_1_q())
+    J = exercise_6_1_reference()
     norms = np.logspace(-4, -1, 7)
     err = linearisation_error(lambda x: chain.fk(x)[:3, 3], J, q, [1.0, -2.0, 0.5], norms)
     slope = np.polyfit(np.log(norms), np.log(err), 1)[0]
@@ -176,38 +176,33 @@ def test_linearisation_error_grows_linearly():
     assert math.isnan(first_crossing([1, 2], [0.1, 0.2], 1.0))
 
 
-# --- exercise 3 ---------------------------------------------------------------------------
+def test_statics_and_the_force_ellipsoid():
+    """τ = Jᵀ F by virtual work, and the force ellipsoid's axes are u_i / σ_i (inf at a singularity)."""
+    J = RNG.normal(size=(3, 5))
+    F, dq = RNG.normal(size=3), RNG.normal(size=5)
+    assert math.isclose(joint_torques(J, F) @ dq, F @ (J @ dq), rel_tol=1e-12)
+    fe, m = force_ellipsoid(J), manipulability(J)
+    assert np.allclose(fe.radii * m.sigma, 1.0) and np.allclose(fe.U, m.U)
+    assert np.allclose(np.linalg.norm(J.T @ fe.axes, axis=0), 1.0)  # each semi-axis needs |τ| = 1
+    assert force_ellipsoid(np.array([[1.0, 0.0], [0.0, 0.0]])).radii[-1] == math.inf
+    with pytest.raises(ValueError, match="F must have shape"):
+        joint_torques(J, [1.0, 2.0])
 
 
-def _chain_tip():
-    model, _ = load("planar_3link")
-    chain = KinematicChain.from_model(model, "tip")
-    return lambda q: chain.fk(q)[:3, 3]
-
-
-def test_exercise_3_accepts_a_good_numeric_jacobian():
-    J = numeric_jacobian(_chain_tip(), exercise_3_q(), 1e-6)
-    feedback = check_exercise_3(J)
-    assert feedback.all_correct and "right" in str(feedback)
-
-
-@pytest.mark.parametrize("make, phrase", [
-    (lambda J, f: J[[0, 2]], "two rows"),
-    (lambda J, f: np.zeros((3, 14)), "more columns"),
-    (lambda J, f: J * math.pi / 180, "per degree"),
-    (lambda J, f: numeric_jacobian(f, exercise_3_q(), 1e-2), "step of about 1e-02"),
-    (lambda J, f: np.zeros((3, 3)), "recomputing the kinematics"),
-    (lambda J, f: exercise_3_reference([0.0, 0.0, 0.0]), "stale"),
-    (lambda J, f: -J, "wrong sign"),
-    (lambda J, f: J * np.array([1, -1, 1]), "column(s) [2] have the wrong sign"),
-    (lambda J, f: J.T, "transpose"),
-    (lambda J, f: J + 1e-3 * (np.arange(9).reshape(3, 3) % 2 - 0.5), "no common mistake"),
-])
-def test_exercise_3_diagnoses_common_mistakes(make, phrase):
-    J = exercise_3_reference()
-    feedback = check_exercise_3(make(J, _chain_tip()))
-    assert not feedback.all_correct
-    assert phrase in str(feedback), str(feedback)
+def test_body_jacobian_matches_a_site_frame_difference():
+    model, data = load("arm6")
+    chain = KinematicChain.from_model(model, "end_effector")
+    q = RNG.uniform(chain.lower * 0.9, chain.upper * 0.9)
+    set_q(model, data, list(chain.joints), q)
+    J_pos, J_rot = site_jacobian(model, data, "end_effector", list(chain.joints))
+    T0 = chain.fk(q)
+    B_pos, B_rot = body_jacobian(J_pos, J_rot, T0[:3, :3])
+    N_pos, N_rot = numeric_pose_jacobian(lambda x: np.linalg.inv(T0) @ chain.fk(x), q, 1e-6, "central")
+    assert np.abs(B_pos - N_pos).max() < 1e-8 and np.abs(B_rot - N_rot).max() < 1e-8
+    with pytest.raises(ValueError, match="R_world_site"):
+        body_jacobian(J_pos, J_rot, 2 * np.eye(3))
+    with pytest.raises(ValueError, match=r"\(3, n\)"):
+        body_jacobian(J_pos[:2], J_rot, np.eye(3))
 
 
 # --- the demos ------------------------------------------------------------------------------

@@ -341,3 +341,18 @@ def test_bad_input_is_rejected(arm):
         SelfMotion(task.model, "end_effector", plane="xq")
     with pytest.raises(ValueError, match="shape"):
         task.tip(np.zeros(3))
+
+
+def test_self_motion_takes_a_projector_of_its_own(planar):
+    model, _, task = planar
+    q0 = model.key("folded").qpos.copy()
+    own = SelfMotion(model, "tip", plane="xz", projector=lambda J: np.eye(J.shape[1]) - np.linalg.pinv(J) @ J)
+    assert np.allclose(own.projector(q0), task.projector(q0), atol=1e-12)
+    reference = task.path(q0, np.eye(3)[0], h=0.05, s_max=1.0, correct=False)
+    same = own.path(q0, np.eye(3)[0], h=0.05, s_max=1.0, correct=False)
+    assert np.allclose(same.Q, reference.Q, atol=1e-10)
+    wrong = SelfMotion(model, "tip", plane="xz", projector=lambda J: np.eye(J.shape[1]) - J.T @ J)
+    drifted = wrong.path(q0, np.eye(3)[0], h=0.05, s_max=1.0, correct=False)
+    assert drifted.drift.max() > 10 * reference.drift.max()  # a wrong projector moves the tip: the demo shows it
+    with pytest.raises(TypeError, match="projector"):
+        SelfMotion(model, "tip", plane="xz", projector="N")

@@ -10,10 +10,9 @@ import pytest
 from armbook.jacobian import site_jacobian
 from armbook.joints import check_q, path_joints, scalar_joints, set_q
 from armbook.models import load
-from armbook.exercises.ch07_singularities import check_exercise_4, exercise_4_answers
 from armbook.jacobian import motion_plane, task_rows
-from armbook.singularity import dls_gain, dls_gain_max, dls_step, lost_direction, pinv_gain, pinv_step, shift_reference, sigma_min, singular_values, step_norms, twist_jacobian
-from armbook.studies.ch07_singularities import SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA, arm6_sigma, arm6_singular_poses, arm_plane_geometry, format_sweep_table, near_straight_q, planar_jacobian, planar_sweep
+from armbook.singularity import adaptive_damping, adaptive_dls_step, dls_gain, dls_gain_max, dls_step, lost_direction, pinv_gain, pinv_step, shift_reference, sigma_min, singular_values, step_norms, switched_step, twist_jacobian
+from armbook.studies.ch07_singularities import ADAPTIVE_EPS, ADAPTIVE_THRESHOLD, SWEEP_DX, SWEEP_EPS, SWEEP_LAMBDA, arm6_sigma, arm6_singular_poses, arm_plane_geometry, format_strategy_table, format_sweep_table, near_straight_q, planar_jacobian, planar_sweep, strategy_sweep
 
 ARM6_JOINTS = [j.name for j in path_joints(load("arm6")[0], "end_effector")]  # j1..j6
 
@@ -389,33 +388,78 @@ def test_other_bad_input():
         near_straight_q(math.nan)
 
 
-# --- exercise 4 -----------------------------------------------------------------------------------------
+# --- switching and adaptive damping -----------------------------------------------------------------------
 
 
-def test_exercise_4_checker():
-    ref = exercise_4_answers()
-    assert ref["dq_pinv"] == pytest.approx(2 * 7.888, rel=1e-3)  # half the ε of the table's 0.01 row
-    right = check_exercise_4(ref["sigma_min"], ref["dq_pinv"], ref["dq_dls"])
-    assert right.all_correct and "WRONG" not in str(right)
-    assert check_exercise_4(ref["sigma_min"] * 1.005, ref["dq_pinv"] * 0.995, ref["dq_dls"]).all_correct  # within 1 %
+def test_adaptive_damping_follows_the_rule():
+    lam_max, s0 = 0.02, 0.04
+    assert adaptive_damping(0.0, s0, lam_max) == lam_max
+    assert adaptive_damping(s0, s0, lam_max) == 0.0 and adaptive_damping(1.0, s0, lam_max) == 0.0
+    for s in (0.001, 0.01, 0.02, 0.039):
+        lam = adaptive_damping(s, s0, lam_max)
+        assert lam**2 == pytest.approx(lam_max**2 * (1 - (s / s0) ** 2), rel=1e-12)
+    # continuous at σ₀ and monotone inside the region
+    assert adaptive_damping(s0 * (1 - 1e-9), s0, lam_max) < 1e-5
+    values = [adaptive_damping(s, s0, lam_max) for s in np.linspace(0, s0, 50)]
+    assert all(a >= b for a, b in zip(values, values[1:]))
 
-    cases = [
-        ((0.0, ref["dq_pinv"], ref["dq_dls"]), "σ_3"),
-        ((ref["sigma_1"], ref["dq_pinv"], ref["dq_dls"]), "largest"),
-        ((ref["sigma_min"], ref["dq_pinv_deg"], ref["dq_dls"]), "degrees"),
-        ((ref["sigma_min"], ref["dq_dls"], ref["dq_dls"]), "DLS step"),
-        ((ref["sigma_min"], ref["dq_pinv"], ref["dls_lambda_not_squared"]), "λ·I instead of λ²·I"),
-        ((ref["sigma_min"], ref["dq_pinv"], ref["dq_pinv"]), "+ λ² I term is missing"),
-        ((ref["sigma_min"], ref["dq_pinv"], ref["dq_dls_deg"]), "degrees"),
-        ((ref["sigma_min"], ref["dq_pinv"], 1.23), "expected"),
-    ]
-    for args, hint in cases:
-        feedback = check_exercise_4(*args)
-        assert not feedback.all_correct and hint in str(feedback), (args, str(feedback))
-    with pytest.raises(TypeError, match="dq_pinv"):
-        check_exercise_4(0.1, "7.9", 0.03)
-    with pytest.raises(ValueError, match="finite"):
-        check_exercise_4(math.nan, 7.9, 0.03)
+
+def test_adaptive_step_is_pinv_outside_and_dls_inside_the_region():
+    J = np.array([[1.0, 0.5, 0.2], [0.0, 0.1, 0.05]])
+    dx = np.array([0.01, 0.02])
+    s = singular_values(J)[-1]
+    np.testing.assert_allclose(adaptive_dls_step(J, dx, s / 2, 0.02), pinv_step(J, dx), rtol=0, atol=1e-15)
+    lam = adaptive_damping(s, 2 * s, 0.02)
+    np.testing.assert_allclose(adaptive_dls_step(J, dx, 2 * s, 0.02), dls_step(J, dx, lam), rtol=0, atol=1e-15)
+    # a structurally zero row keeps σ_min at 0: full damping, finite
+    J3 = np.vstack([J[0], np.zeros(3), J[1]])
+    np.testing.assert_allclose(adaptive_dls_step(J3, [0.01, 0.0, 0.02], 0.04, 0.02),
+                               dls_step(J3, [0.01, 0.0, 0.02], 0.02), atol=1e-15)
+
+
+def test_switched_step_jumps_at_the_threshold():
+    J_above, J_below = np.diag([1.0, 0.0400001]), np.diag([1.0, 0.0399999])
+    dx = np.array([0.0, 0.01])
+    above, below = np.linalg.norm(switched_step(J_above, dx, 0.04, 0.02)), np.linalg.norm(switched_step(J_below, dx, 0.04, 0.02))
+    assert above == pytest.approx(0.01 / 0.04, rel=1e-5)
+    assert below == pytest.approx(0.01 * 0.04 / (0.04**2 + 0.02**2), rel=1e-5)
+    assert above / below == pytest.approx(1.25, rel=1e-4)  # a 20 % jump at the switch
+    smooth = [np.linalg.norm(adaptive_dls_step(J, dx, 0.04, 0.02)) for J in (J_above, J_below)]
+    assert smooth[0] == pytest.approx(smooth[1], rel=1e-4)
+
+
+def test_strategy_sweep(planar):
+    rows = strategy_sweep(*planar)
+    assert [r.eps for r in rows] == list(ADAPTIVE_EPS)
+    for r in rows:
+        assert r.error["pinv"] < 1e-12
+        if r.sigma_min >= ADAPTIVE_THRESHOLD:
+            assert r.lam_adaptive == 0 and r.dq["adaptive"] == pytest.approx(r.dq["pinv"], rel=1e-12)
+            assert r.error["adaptive"] < 1e-12 < r.error["DLS"]
+        else:
+            assert 0 < r.lam_adaptive <= SWEEP_LAMBDA and r.error["adaptive"] <= r.error["DLS"] + 1e-15
+    assert rows[0].error["DLS"] == pytest.approx(0.243e-3, abs=1e-6)
+    table = format_strategy_table(rows)
+    assert "error adaptive" in table and len(table.splitlines()) == 3 + len(rows)
+
+
+def test_adaptive_inputs_are_checked():
+    with pytest.raises(ValueError, match="sigma_min"):
+        adaptive_damping(-0.1, 0.04, 0.02)
+    with pytest.raises(TypeError, match="sigma_min"):
+        adaptive_damping("0.1", 0.04, 0.02)
+    with pytest.raises(ValueError, match="threshold"):
+        adaptive_damping(0.01, 0.0, 0.02)
+    with pytest.raises(ValueError, match="lam_max"):
+        adaptive_damping(0.01, 0.04, -0.02)
+    with pytest.raises(ValueError, match="lam_max"):
+        adaptive_dls_step(np.eye(2), [1.0, 0.0], 0.04, 0.0)
+    with pytest.raises(ValueError, match="lam "):
+        switched_step(np.eye(2), [1.0, 0.0], 0.04, 0.0)
+    with pytest.raises(ValueError, match="dx"):
+        adaptive_dls_step(np.eye(2), [1.0, 0.0, 0.0], 0.04, 0.02)
+    with pytest.raises(ValueError, match="threshold"):
+        switched_step(np.eye(2), [1.0, 0.0], math.nan, 0.02)
 
 
 # --- the demos ------------------------------------------------------------------------------------------

@@ -240,3 +240,14 @@ def test_distinct_configurations_compares_modulo_two_pi():
         distinct_configurations(np.zeros((0, 3)))
     with pytest.raises(ValueError):
         distinct_configurations([a], tol=0.0)
+
+
+def test_row7_deep_dive_on_arm6_the_step_limit_rescues_the_full_step(arm6):
+    """The deep dive's counts: the full step misses targets only without the step limit, and with
+    the limit it reaches at least as many as α = 0.2 without one."""
+    _, _, solver, chain = arm6
+    targets = [chain.fk(q)[:3, 3] for q in chain.sample_q(100, np.random.default_rng(10))]
+    reached = {(a, cap): sum(solver.solve(p, q0=np.zeros(6), alpha=a, max_step=cap).success for p in targets)
+               for a, cap in ((1.0, None), (0.2, None), (1.0, 0.5))}
+    assert reached[1.0, None] < len(targets) == reached[1.0, 0.5]
+    assert reached[1.0, 0.5] >= reached[0.2, None]

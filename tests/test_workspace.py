@@ -166,3 +166,24 @@ def test_reach_bound_counts_a_slide_travel_and_refuses_bad_input():
         reach_bound(load_model("arm6"), "no_such_site")
     with pytest.raises(TypeError, match="MjModel"):
         reach_bound("arm6")
+
+
+def test_annulus_radii_chain_generalises_the_two_link_ring():
+    from armbook.workspace import annulus_radii, annulus_radii_chain
+
+    assert annulus_radii_chain([0.3, 0.25]) == pytest.approx(annulus_radii(0.3, 0.25))
+    assert annulus_radii_chain([0.3, 0.45, 0.1]) == pytest.approx((0.05, 0.85))
+    assert annulus_radii_chain([0.2, 0.2, 0.2]) == pytest.approx((0.0, 0.6))  # no link beats the others: no hole
+    rng = np.random.default_rng(3)
+    r = np.linalg.norm([planar_chain_points(q, [0.5, 0.2, 0.15])[-1] for q in rng.uniform(-np.pi, np.pi, (3000, 3))], axis=1)
+    assert 0.15 - 1e-12 <= r.min() < 0.16 and 0.84 < r.max() <= 0.85 + 1e-12
+
+
+@pytest.mark.parametrize("bad,err", [([0.3, -0.1], ValueError), ("0.3", TypeError), ([], ValueError), (0.3, ValueError)])
+def test_annulus_radii_chain_rejects_bad_lengths(bad, err):
+    from armbook.errors import ArmbookError
+    from armbook.workspace import annulus_radii_chain
+
+    with pytest.raises(err) as info:
+        annulus_radii_chain(bad)
+    assert isinstance(info.value, ArmbookError) and "lengths" in str(info.value)

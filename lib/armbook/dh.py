@@ -16,6 +16,14 @@ transforms, one before the first DH frame and one after the last:
 
 :func:`dh_table_from_model` derives all of it from a MuJoCo model (the joint axes at q = 0),
 so the numbers in the table are the model's, not typed in.
+
+Many books (Craig's among them) use the *modified* (proximal) convention instead, with frame i
+on joint i's own axis and the factors in the other order:
+
+    T_{i-1,i} = Rot_x(α_{i-1}) · Trans_x(a_{i-1}) · Rot_z(θ_i) · Trans_z(d_i)
+
+:func:`modified_dh_table` rewrites a standard table in that form (the same chain, the same
+tool pose); :func:`fk_modified_dh_world` multiplies it out.
 """
 
 from __future__ import annotations
@@ -104,6 +112,11 @@ class DHTable:
 
 def _check_table_q(table: DHTable, q) -> np.ndarray:
     instance("table", table, DHTable, " (from dh_table_from_model)")
+    return _check_q_for(table, q)
+
+
+def _check_q_for(table, q) -> np.ndarray:
+    """q (rad) checked against a (standard or modified) table: its joints' ranges, or its length."""
     if table.joints:
         q, _ = check_q(list(table.joints), q)
         return q
@@ -263,3 +276,102 @@ def _check_zero_pose(table: DHTable, T_world_site0: np.ndarray) -> None:
     err = np.abs(T @ table.T_dhn_site - T_world_site0).max()
     if err > 1e-9:
         raise RuntimeError(f"DH derivation does not reproduce the zero pose (error {err:.2e}); please report this model")
+
+
+# --- the modified (proximal, Craig) convention --------------------------------------------------
+
+
+def modified_dh_transform(a_prev: float, alpha_prev: float, d: float, theta: float) -> np.ndarray:
+    """Modified (Craig) DH: T_{i-1,i} = Rot_x(α_{i-1}) Trans_x(a_{i-1}) Rot_z(θ_i) Trans_z(d_i).
+
+    Frame i sits on joint i's own axis (z_i), where standard DH puts frame i-1 there. a_{i-1}, d_i
+    in m; α_{i-1}, θ_i in rad. Written out:
+
+        [[   cθ,    -sθ,   0,      a],
+         [sθ cα,  cθ cα, -sα, -sα d],
+         [sθ sα,  cθ sα,  cα,  cα d],
+         [    0,      0,   0,      1]]
+    """
+    a, alpha, d, theta = (finite_number(n, v) for n, v in
+                          (("a_prev", a_prev), ("alpha_prev", alpha_prev), ("d", d), ("theta", theta)))
+    ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
+    return np.array([
+        [ct, -st, 0.0, a],
+        [st * ca, ct * ca, -sa, -sa * d],
+        [st * sa, ct * sa, ca, ca * d],
+        [0.0, 0.0, 0.0, 1.0],
+    ])
+
+
+@dataclass(frozen=True)
+class ModifiedDHRow:
+    """One row of a modified DH table: a_prev, d in m; alpha_prev, theta_offset in rad; θ = q + theta_offset."""
+
+    a_prev: float
+    alpha_prev: float
+    d: float
+    theta_offset: float = 0.0
+    joint: str = ""
+
+    def transform(self, q: float) -> np.ndarray:
+        """T_{i-1,i} at joint value ``q`` (rad), modified convention."""
+        return modified_dh_transform(self.a_prev, self.alpha_prev, self.d, q + self.theta_offset)
+
+
+@dataclass(frozen=True)
+class ModifiedDHTable:
+    """A modified DH table with its two fixed transforms (world -> frame 0, frame n -> tool site)."""
+
+    rows: tuple[ModifiedDHRow, ...]
+    T_world_dh0: np.ndarray
+    T_dhn_site: np.ndarray
+    joints: tuple[Joint, ...] = ()
+    site: str = ""
+
+    @property
+    def n(self) -> int:
+        return len(self.rows)
+
+    def lines(self) -> list[str]:
+        """The table as text in Craig's column order: alpha_(i-1) [deg], a_(i-1) [m], d_i [m], theta offset [deg]."""
+        out = [f"{'i':>2} {'joint':>6} {'alpha_(i-1) [deg]':>18} {'a_(i-1) [m]':>12} {'d_i [m]':>8} {'theta offset [deg]':>19}"]
+        for i, r in enumerate(self.rows, start=1):
+            clean = lambda v, k: round(v, k) + 0.0  # noqa: E731  (no "-0.0")
+            out.append(f"{i:>2} {r.joint:>6} {clean(math.degrees(r.alpha_prev), 2):>18.2f} {clean(r.a_prev, 4):>12.4f} "
+                       f"{clean(r.d, 4):>8.4f} {clean(math.degrees(r.theta_offset), 2):>19.2f}")
+        return out
+
+    def __str__(self) -> str:
+        return "\n".join(self.lines())
+
+
+def modified_dh_table(table: DHTable) -> ModifiedDHTable:
+    """The same chain in the modified convention: the standard product regrouped.
+
+    Standard DH multiplies Rot_z(θ_i) Trans_z(d_i) · Trans_x(a_i) Rot_x(α_i) per joint; cutting
+    the product between the z part and the x part of each row gives the modified rows
+
+        row i = Rot_x(α_{i-1}) Trans_x(a_{i-1}) · Rot_z(θ_i) Trans_z(d_i),   α_0 = a_0 = 0,
+
+    (Trans_x and Rot_x commute), and the last row's x part, Trans_x(a_n) Rot_x(α_n), moves
+    into the tool transform. Frame i of the result lies on joint i's axis, as Craig places it;
+    frame 0 and the tool pose are unchanged.
+    """
+    instance("table", table, DHTable, " (from dh_table_from_model)")
+    rows, a_prev, alpha_prev = [], 0.0, 0.0
+    for r in table.rows:
+        rows.append(ModifiedDHRow(a_prev, alpha_prev, r.d, r.theta_offset, r.joint))
+        a_prev, alpha_prev = r.a, r.alpha
+    T_tail = make_transform(np.eye(3), [a_prev, 0.0, 0.0]) @ make_transform(rot_axis([1.0, 0.0, 0.0], alpha_prev), np.zeros(3))
+    return ModifiedDHTable(tuple(rows), table.T_world_dh0.copy(), T_tail @ table.T_dhn_site, table.joints, table.site)
+
+
+def fk_modified_dh_world(table: ModifiedDHTable, q) -> np.ndarray:
+    """T_world_site(q) = T_world_dh0 · Π_i modified_dh_transform(a_{i-1}, α_{i-1}, d_i, q_i + θ_offset_i) · T_dhn_site
+    (4x4, m); q in rad, checked against the table's joints (length, NaN, range)."""
+    instance("table", table, ModifiedDHTable, " (from modified_dh_table)")
+    q = _check_q_for(table, q)
+    T = table.T_world_dh0
+    for row, value in zip(table.rows, q):
+        T = T @ row.transform(value)
+    return T @ table.T_dhn_site

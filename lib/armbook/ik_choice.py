@@ -33,7 +33,9 @@ def select_solution(solutions: AnalyticIK | Sequence[Solution], q_current, strat
       current q;
     * ``"least_motion"``: the smallest weighted motion sqrt(Σ w_k (q_k - q_current,k)²), with
       ``weights`` (used by this strategy only) defaulting to the mass each joint swings (kg, read
-      from the model: big joints weigh more).
+      from the model: big joints weigh more). With weights in kg the cost is in √kg·rad; only the
+      ratios of the weights change the choice. A proxy for effort, not an energy (that would need
+      each joint's inertia and the speed of the move).
 
     For "nearest" and "least_motion" each angle is first moved by a multiple of 2π as close to
     ``q_current`` as its range allows (J6 at +300° and at -60° is the same tool roll, but not

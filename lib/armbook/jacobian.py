@@ -12,7 +12,10 @@ speed.
 * which rows count for a planar arm: :func:`motion_plane` and :func:`task_rows`;
 * what J says about the arm: its singular values as the manipulability ellipse and Yoshikawa's
   measure (:func:`manipulability`, :func:`ellipse_outline`), and how far the linear
-  prediction Δp ≈ J Δq holds (:func:`linearisation_error`).
+  prediction Δp ≈ J Δq holds (:func:`linearisation_error`);
+* statics, the same matrix transposed: joint torques τ = Jᵀ F (:func:`joint_torques`) and the
+  force ellipsoid with the inverse semi-axes (:func:`force_ellipsoid`);
+* world (space) against site-frame (body) Jacobians: :func:`body_jacobian`.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from armbook._checks import callable_, finite_matrix, finite_vector, float_array
 from armbook.errors import InputValueError
 from armbook.joints import Joint, path_joints, scalar_joints
 from armbook.models import check_data, joint_id, site_id
-from armbook.so3 import rotation_difference
+from armbook.so3 import check_rotation, rotation_difference
 
 #: Rows kept for each motion plane of a planar arm (x = 0, y = 1, z = 2).
 PLANE_ROWS = {"xz": (0, 2), "xy": (0, 1), "yz": (1, 2)}
@@ -237,6 +240,10 @@ class Manipulability:
 def manipulability(J) -> Manipulability:
     """SVD, ellipsoid axes and Yoshikawa's w = √det(J Jᵀ) of a finite (m, n) Jacobian."""
     J = finite_matrix("J", J)
+    return _svd_ellipsoid(J)
+
+
+def _svd_ellipsoid(J: np.ndarray) -> Manipulability:
     U, s, _ = np.linalg.svd(J, full_matrices=True)
     m = J.shape[0]
     sigma = np.zeros(m)
@@ -255,6 +262,68 @@ def ellipse_outline(J2, n: int = 121) -> np.ndarray:
     axes = manipulability(J2).axes
     t = np.linspace(0.0, 2 * np.pi, n)
     return (axes @ np.vstack([np.cos(t), np.sin(t)])).T
+
+
+# --- statics: the transpose maps forces to torques ------------------------------------------------
+
+
+def joint_torques(J, F) -> np.ndarray:
+    """The joint torques τ = Jᵀ F (N·m for a hinge, N for a slide) that hold the tool force F (N).
+
+    By virtual work, τᵀ Δq = Fᵀ Δx = Fᵀ J Δq for every small Δq, so τ = Jᵀ F: the force the
+    tool applies to its surroundings, ``F`` with one entry per row of ``J`` (m/rad), in the
+    frame of J's rows (a wrench [F; M] with [J_pos; J_rot]). Gravity and friction are not in it.
+    """
+    J = finite_matrix("J", J)
+    F = finite_vector("F", F, J.shape[0], f"J's {J.shape[0]} rows")
+    return J.T @ F
+
+
+@dataclass(frozen=True)
+class ForceEllipsoid:
+    """The tool forces that unit joint torques ‖τ‖ ≤ 1 can hold: {F : Fᵀ J Jᵀ F ≤ 1}.
+
+    Same directions ``U`` as the velocity ellipsoid (:class:`Manipulability`), inverse
+    semi-axes ``radii`` = 1/σ_i (N per N·m; inf where σ_i = 0: at a singularity the arm holds
+    any force along the lost direction, the structure takes it, not the motors).
+    """
+
+    radii: np.ndarray
+    U: np.ndarray
+
+    @property
+    def axes(self) -> np.ndarray:
+        """The semi-axes u_i / σ_i as the columns of an (m, m) matrix (N per N·m)."""
+        return self.U * self.radii
+
+
+def force_ellipsoid(J) -> ForceEllipsoid:
+    """The force ellipsoid of a finite (m, n) Jacobian: semi-axes u_i / σ_i from J = U Σ Vᵀ.
+
+    Where σ_i = 0 (a singular J) that semi-axis is infinite (``math.inf``): along u_i the arm
+    holds any force with no joint torque at all.
+    """
+    m = _svd_ellipsoid(finite_matrix("J", J))
+    with np.errstate(divide="ignore"):
+        radii = np.where(m.sigma > 0, 1.0 / np.where(m.sigma > 0, m.sigma, 1.0), math.inf)
+    return ForceEllipsoid(radii, m.U)
+
+
+# --- world (space) against site-frame (body) Jacobians -------------------------------------------
+
+
+def body_jacobian(J_pos, J_rot, R_world_site) -> tuple[np.ndarray, np.ndarray]:
+    """The site-frame ("body") Jacobian (R_world_siteᵀ J_pos, R_world_siteᵀ J_rot) of a world one.
+
+    ``mj_jacSite`` gives the velocity of the site's origin and the angular velocity, both in
+    world coordinates; the same two vectors in the site's own axes are Rᵀ v and Rᵀ ω (rows x, y,
+    z of the tool, m/rad and rad/rad). Only the coordinates change, not the point.
+    """
+    J_pos, J_rot = finite_matrix("J_pos", J_pos), finite_matrix("J_rot", J_rot)
+    if J_pos.shape[0] != 3 or J_pos.shape != J_rot.shape:
+        raise InputValueError(f"J_pos and J_rot must both have shape (3, n), got {J_pos.shape} and {J_rot.shape}")
+    R = check_rotation(R_world_site, "R_world_site")
+    return R.T @ J_pos, R.T @ J_rot
 
 
 # --- how far the linear prediction goes ---------------------------------------------------------

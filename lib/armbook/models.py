@@ -89,6 +89,11 @@ def check_data(model: mujoco.MjModel, data, name: str = "data") -> mujoco.MjData
     return data
 
 
+def _plural(kind: str) -> str:
+    """The plural of an object kind, for messages: "bodies", "joints", "sites"."""
+    return kind[:-1] + "ies" if kind.endswith("y") else kind + "s"
+
+
 _KIND_TO_OBJ = {
     "body": (mujoco.mjtObj.mjOBJ_BODY, "nbody"),
     "joint": (mujoco.mjtObj.mjOBJ_JOINT, "njnt"),
@@ -116,7 +121,7 @@ def name_to_id(model: mujoco.MjModel, kind: str, name: str) -> int:
     i = mujoco.mj_name2id(model, obj, name)
     if i < 0:
         known = [n for n in names(model, kind) if not n.startswith("<unnamed")]
-        raise UnknownNameError(f"the model has no {kind} named {name!r}; its {kind}s are: {', '.join(known) or '(none)'}")
+        raise UnknownNameError(f"the model has no {kind} named {name!r}; its {_plural(kind)} are: {', '.join(known) or '(none)'}")
     return i
 
 
@@ -132,7 +137,7 @@ def check_id(model: mujoco.MjModel, kind: str, i) -> int:
     if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
         raise InputTypeError(f"a {kind} id must be a whole number, got {i!r}")
     if not 0 <= i < n:
-        raise InputValueError(f"{kind} id {i} out of range: the model has {n} {kind}s (ids 0 to {n - 1})")
+        raise InputValueError(f"{kind} id {i} out of range: the model has {n} {_plural(kind)} (ids 0 to {n - 1})")
     return int(i)
 
 

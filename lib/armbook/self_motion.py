@@ -15,12 +15,13 @@ Units: q in rad (hinges), positions in m, J in m/rad.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
-from armbook._checks import finite_vector, one_of, positive_number, whole_number
+from armbook._checks import callable_, finite_vector, one_of, positive_number, whole_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
 from armbook.jacobian import PLANE_ROWS
@@ -73,10 +74,12 @@ class SelfMotion:
     :meth:`path` integrates a self-motion (tip held, joints moving along the null space),
     :meth:`settle` keeps applying the projected centring bias with the tip held, and
     :meth:`correct` is the position-IK step that pulls the tip back after a null-space step.
+    ``projector``: a function J -> N used by :meth:`projector` and :meth:`path` in place of
+    :func:`armbook.redundancy.nullspace_projector` (chapter 9 passes the reader's own).
     """
 
     def __init__(self, model: mujoco.MjModel, site: str, joints: list[str] | None = None, plane: str | None = None,
-                 rcond: float = RANK_RCOND) -> None:
+                 rcond: float = RANK_RCOND, projector: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
         if not isinstance(site, str):
             raise InputTypeError(f"site must be a site name, got {site!r}")
         self.arm = ArmState(model, site, joints)
@@ -87,6 +90,7 @@ class SelfMotion:
         self.rows = None if plane is None else list(PLANE_ROWS[plane])
         self.plane = plane
         self.rcond = check_rcond(rcond)
+        self._projector = None if projector is None else callable_("projector", projector)
 
     @property
     def n(self) -> int:
@@ -118,8 +122,11 @@ class SelfMotion:
         return self._task(self.arm.site_jacobian()[0].T).T.copy()
 
     def projector(self, q) -> np.ndarray:
-        """N(q) = I - J⁺J of the task at q."""
-        return nullspace_projector(self.jacobian(q), self.rcond)
+        """N(q) = I - J⁺J of the task at q (or the ``projector`` given to the constructor, applied to J(q))."""
+        J = self.jacobian(q)
+        if self._projector is None:
+            return nullspace_projector(J, self.rcond)
+        return np.asarray(self._projector(J), dtype=float)
 
     def correct(self, q, p_hold, iterations: int = 1, frozen=None) -> np.ndarray:
         """q after ``iterations`` Newton steps q ← q + J⁺ (p_hold - p(q)) back onto the held tip.

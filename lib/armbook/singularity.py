@@ -285,3 +285,66 @@ def shift_reference(J6, r) -> np.ndarray:
         raise InputValueError(f"J6 must have 6 rows [J_pos; J_rot], got shape {J6.shape}")
     r = finite_vector("r", r, 3)
     return np.vstack([J6[:3] - skew(r) @ J6[3:], J6[3:]])
+
+
+# --- switching to DLS by σ_min, and damping that adapts to σ_min ---------------------------------
+
+
+def _threshold(threshold) -> float:
+    threshold = finite_number("threshold", threshold, "σ₀, the units of σ")
+    if threshold <= 0:
+        raise InputValueError(f"threshold (σ₀, where damping starts) must be a number > 0, got {threshold}")
+    return threshold
+
+
+def _damping_cap(lam_max) -> float:
+    lam_max = finite_number("lam_max", lam_max, "λ_max, the damping at σ_min = 0")
+    if not 1e-150 <= lam_max <= 1e150:
+        raise InputValueError(f"lam_max (λ_max) must be a number > 0 in [1e-150, 1e150], got {lam_max}")
+    return lam_max
+
+
+def adaptive_damping(sigma_min, threshold: float, lam_max: float) -> float:
+    """λ from σ_min: λ² = λ_max² (1 - (σ_min/σ₀)²) for σ_min < σ₀, and λ = 0 for σ_min >= σ₀.
+
+    σ₀ = ``threshold`` is the size of the singular region and λ_max the damping at the
+    singularity itself, both in the units of σ (m/rad for a position Jacobian). Returns λ, not
+    λ². Away from the singularity there is no damping (the exact pinv step); inside the region
+    λ rises smoothly from 0 at σ_min = σ₀ to λ_max at σ_min = 0. This is the σ_min form of the
+    rule of Nakamura and Hanafusa (1986) used by Chiaverini, Siciliano and Egeland (1994).
+    """
+    sigma = finite_number("sigma_min", sigma_min, "the smallest singular value")
+    if sigma < 0:
+        raise InputValueError(f"sigma_min (a singular value) must be >= 0, got {sigma}")
+    threshold, lam_max = _threshold(threshold), _damping_cap(lam_max)
+    if sigma >= threshold:
+        return 0.0
+    return lam_max * math.sqrt(1.0 - (sigma / threshold) ** 2)
+
+
+def adaptive_dls_step(J, dx, threshold: float, lam_max: float) -> np.ndarray:
+    """Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ Δx with λ = :func:`adaptive_damping` (σ_min(J), σ₀, λ_max) (rad).
+
+    Where λ = 0 (σ_min >= σ₀ > 0, so J has full row rank) this is the pseudo-inverse step.
+    σ_min is the smallest singular value of the J given: for a planar arm pass its in-plane rows
+    (:func:`armbook.jacobian.task_rows`), or the structurally zero row keeps λ at λ_max everywhere.
+    """
+    J = finite_matrix("J", J)
+    dx = finite_vector("dx", dx, J.shape[0], f"J's {J.shape[0]} rows")
+    threshold, lam_max = _threshold(threshold), _damping_cap(lam_max)
+    lam = adaptive_damping(float(np.linalg.svd(J, compute_uv=False)[-1]), threshold, lam_max)
+    return np.linalg.pinv(J, rcond=PINV_RCOND) @ dx if lam == 0.0 else _dls_step(J, dx, lam)
+
+
+def switched_step(J, dx, threshold: float, lam: float) -> np.ndarray:
+    """The pinv step while σ_min(J) >= σ₀ (``threshold``), the DLS step with a fixed λ below it (rad).
+
+    The simplest switch, and a jerky one: at σ_min = σ₀ the gain along the weakest direction
+    jumps from 1/σ₀ (pinv) to σ₀/(σ₀² + λ²) (DLS), half of it when σ₀ = λ.
+    """
+    J = finite_matrix("J", J)
+    dx = finite_vector("dx", dx, J.shape[0], f"J's {J.shape[0]} rows")
+    threshold, lam = _threshold(threshold), _damping(lam)
+    if np.linalg.svd(J, compute_uv=False)[-1] >= threshold:
+        return np.linalg.pinv(J, rcond=PINV_RCOND) @ dx
+    return _dls_step(J, dx, lam)

@@ -30,6 +30,20 @@ def annulus_radii(L1: float, L2: float) -> tuple[float, float]:
     return abs(L1 - L2), L1 + L2
 
 
+def annulus_radii_chain(lengths) -> tuple[float, float]:
+    """(r_min, r_max) of a planar chain of links with free hinges, lengths in m (> 0).
+
+    r_max = L_1 + ... + L_n (stretched); r_min = max(0, L_longest - (sum of the others)): the
+    tip can come back to the shoulder unless one link is longer than all the others together.
+    For two links this is |L1 - L2|, as :func:`annulus_radii` says.
+    """
+    lengths = finite_vector("lengths", lengths)
+    if lengths.size == 0 or np.any(lengths <= 0):
+        raise InputValueError(f"lengths must be link lengths > 0 m, got {lengths}")
+    total = float(lengths.sum())
+    return max(0.0, 2.0 * float(lengths.max()) - total), total
+
+
 @dataclass(frozen=True)
 class Reachability:
     """Whether a point is in a 2-link arm's annulus, and why."""

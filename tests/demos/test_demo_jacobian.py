@@ -4,7 +4,7 @@ import io
 import numpy as np
 import pytest
 from PIL import Image
-from armbook.exercises.ch06_jacobian import exercise_3_reference
+from armbook.exercises.ch06_jacobian import exercise_6_1_reference
 from armbook.jacobian import manipulability, task_rows
 from armbook.models import UnknownNameError
 
@@ -32,7 +32,7 @@ def test_planar_demo_updates_in_place(planar_demo):
     for img, old in zip((render, plot), before):
         assert np.abs(_pixels(img) - old).mean() > 0.05
     q = np.radians([demo.controls[j].value for j in ("j1", "j2", "j3")])
-    assert np.allclose(demo.J_pos, exercise_3_reference(q), atol=1e-12)
+    assert np.allclose(demo.J_pos, exercise_6_1_reference(q), atol=1e-12)
     sigma = manipulability(task_rows(demo.J_pos, "xz")).sigma
     assert f"{sigma[0]:.4f}, {sigma[1]:.4f}" in readout.value
 
@@ -51,6 +51,23 @@ def test_planar_demo_scrubber_restores_the_slider(planar_demo):
     planar_demo.offline("j3", np.linspace(-60, 180, 4), title="t")
     assert planar_demo.controls["j3"].value == before
     assert len(planar_demo.scrubbers[-1].frames) == 4 and len(planar_demo.scrubbers[-1].frames[0]) == 2
+
+
+def test_planar_demo_draws_a_numeric_jacobian():
+    from armbook.demos.jacobian import planar_jacobian_demo
+    from armbook.jacobian import numeric_jacobian
+
+    good = planar_jacobian_demo(numeric=lambda f, q: numeric_jacobian(f, q, 1e-6, "central"))
+    good.controls["j2"].value = -50.0
+    q = np.radians([good.controls[j].value for j in ("j1", "j2", "j3")])
+    assert np.abs(good.J_pos - exercise_6_1_reference(q)).max() < 1e-8
+    bad = planar_jacobian_demo(numeric=lambda f, q: -numeric_jacobian(f, q, 1e-6, "central"))
+    bad.controls["j2"].value = -50.0
+    assert np.allclose(bad.J_pos, -good.J_pos, atol=1e-8) and bad.caption.value != good.caption.value
+    with pytest.raises(TypeError, match="numeric"):
+        planar_jacobian_demo(numeric="central")
+    good.view.close()
+    bad.view.close()
 
 
 def test_arm6_demo_updates_in_place():

@@ -4,10 +4,12 @@ the DH frames riding on the 6-axis arm."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import ipywidgets as widgets
 import numpy as np
 
+from armbook._checks import callable_
 from armbook.dh import dh_frames_world, dh_table_from_model
 from armbook.frames import make_transform, transform_point
 from armbook.interactive import Demo
@@ -98,14 +100,19 @@ def two_link_fk(L1: float = 0.3, L2: float = 0.3, q_deg=(45.0, -30.0)) -> Demo:
     return Demo(box, images=[plot.view.image], controls=controls, caption=readout)
 
 
-def arm6_dh_frames(axis_length: float = 0.15, camera=None, link_alpha: float = 0.25) -> Demo:
+def arm6_dh_frames(axis_length: float = 0.15, camera=None, link_alpha: float = 0.25,
+                   fk: Callable | None = None) -> Demo:
     """The 6-axis arm with its DH frames drawn on it (x red, z blue), driven by sliders j1..j6.
 
     ``camera``: a camera name or :class:`FreeCamera` (default: a close oblique view).
 
     The frames come from :func:`armbook.dh.dh_frames_world` with the table derived from the
-    model; the readout compares the tool position from the DH product with MuJoCo's site.
+    model; the readout compares the tool position from the DH product with MuJoCo's site, or,
+    when ``fk`` (q in rad -> T_world_tool, 4x4) is given, the tool position from ``fk``: the
+    reader's own FK, so that an edit of it shows in the readout.
     """
+    if fk is not None:
+        callable_("fk", fk)
     model, data = load("arm6")
     # This demo's own copy of the model: the links are made see-through (the material alpha)
     # because most DH frames sit inside them, on the joint axes.
@@ -126,10 +133,14 @@ def arm6_dh_frames(axis_length: float = 0.15, camera=None, link_alpha: float = 0
     readout = widgets.HTML()
 
     def report(q) -> None:
-        p_dh = dh_frames_world(table, get_q(data, joints))[-1] @ table.T_dhn_site
-        p_mj = data.site_xpos[ee]
-        readout.value = (f"tool by DH: {_xyz(p_dh[:3, 3])} m<br>tool by MuJoCo: {_xyz(p_mj)} m<br>"
-                         f"largest difference {np.abs(p_dh[:3, 3] - p_mj).max():.1e} m")
+        q_now = get_q(data, joints)
+        if fk is None:
+            label, T_tool = "tool by DH", dh_frames_world(table, q_now)[-1] @ table.T_dhn_site
+        else:
+            label, T_tool = "tool by your FK", np.asarray(fk(q_now), dtype=float)
+        p_mine, p_mj = T_tool[:3, 3], data.site_xpos[ee]
+        readout.value = (f"{label}: {_xyz(p_mine)} m<br>tool by MuJoCo: {_xyz(p_mj)} m<br>"
+                         f"largest difference {np.abs(p_mine - p_mj).max():.1e} m")
 
     panel = JointSliders(model, data, view=view, joint_names=[j.name for j in joints], on_change=[report])
     panel.set(panel.q)

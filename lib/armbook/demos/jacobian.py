@@ -10,7 +10,9 @@ the two meaningful (x, z) rows, and the readout prints the singular values live.
 position ellipsoid of J_pos (3x6) as a translucent shape with its principal semi-axes
 σ_i u_i as arrows, and prints the singular values of J_pos and of the 6x6 [J_pos; J_rot].
 
-Both compute the Jacobian once per slider move, inside the view's overlay (which runs after
+The planar demo can draw a finite-difference Jacobian instead of MuJoCo's: pass ``numeric``, a
+function (f, q) -> J such as the reader's own, and it is run on the tip position f(q) at every
+move. Both compute the Jacobian once per slider move, inside the view's overlay (which runs after
 the view has recomputed the kinematics), and reuse it for the plot and the readout. Every
 move updates the same Image widgets and the same figure in place.
 """
@@ -18,15 +20,17 @@ move updates the same Image widgets and the same figure in place.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 import ipywidgets as widgets
 import mujoco
 import numpy as np
 
+from armbook._checks import callable_
 from armbook.arm import ArmState
+from armbook.fk import KinematicChain
 from armbook.interactive import Demo
-from armbook.jacobian import ellipse_outline, manipulability, task_rows
+from armbook.jacobian import ellipse_outline, force_ellipsoid, manipulability, task_rows
 from armbook.models import body_id, site_id
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import JointSliders
@@ -69,15 +73,17 @@ def add_ellipsoid(scene: mujoco.MjvScene, p_world, semi_axes, R_world_axes, rgba
 class JacobianDemo(Demo):
     """A :class:`Demo` that keeps what it drives: the arm state, view, sliders and plot, and its Jacobian."""
 
-    def __init__(self, widget, images, controls, caption, *, arm: ArmState, view, panel, plot=None) -> None:
+    def __init__(self, widget, images, controls, caption, *, arm: ArmState, view, panel, plot=None,
+                 jacobian: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
         super().__init__(widget, images=images, controls=controls, caption=caption)
         self.arm, self.view, self.panel, self.plot = arm, view, panel, plot
         self.model, self.data = arm.model, arm.data
+        self.jacobian = jacobian
 
     @property
     def J_pos(self) -> np.ndarray:
-        """J_pos of the tool at the sliders' configuration (m/rad)."""
-        return self.arm.site_jacobian()[0]
+        """J_pos of the tool at the sliders' configuration (m/rad), as the demo draws it."""
+        return self.arm.site_jacobian()[0] if self.jacobian is None else self.jacobian(self.arm.q)
 
     @property
     def J_rot(self) -> np.ndarray:
@@ -152,22 +158,38 @@ def planar_readout_html(q, J_pos: np.ndarray) -> str:
     )
 
 
-def planar_jacobian_demo(q=None, width: int = 480, height: int = 360) -> JacobianDemo:
+def planar_jacobian_demo(q=None, width: int = 480, height: int = 360,
+                         numeric: Callable[[Callable, np.ndarray], np.ndarray] | None = None) -> JacobianDemo:
     """The 3-link planar arm with its Jacobian columns drawn at the tip and its velocity ellipse.
 
-    ``q`` (rad): the start, default the model's "bent" keyframe.
+    ``q`` (rad): the start, default the model's "bent" keyframe. ``numeric``: draw the Jacobian
+    ``numeric(f, q)`` of the tip position f (m, chained transforms) instead of ``mj_jacSite``'s.
     """
     arm = ArmState.load("planar_3link", "tip", keyframe="bent")
     if q is not None:
         arm.update(q)
     model, data = arm.model, arm.data
+    jacobian = None
+    if numeric is not None:
+        callable_("numeric", numeric)
+        chain = KinematicChain.from_model(model, "tip")
+
+        def tip_position(q_now: np.ndarray) -> np.ndarray:
+            return chain.fk_batch(np.asarray(q_now, float)[None], check_limits=False)[0]
+
+        def jacobian(q_now: np.ndarray) -> np.ndarray:
+            return np.asarray(numeric(tip_position, q_now), float)
+
+    def current_J_pos() -> np.ndarray:
+        return arm.site_jacobian()[0] if jacobian is None else jacobian(arm.q)
+
     tip = site_id(model, "tip")
     bodies = [body_id(model, b) for b in ("base", "link1", "link2")]
     plot = PlanarEllipsePlot()
     readout = widgets.HTML()
 
     def columns_overlay(scene: mujoco.MjvScene) -> None:
-        J_pos = arm.site_jacobian()[0]
+        J_pos = current_J_pos()
         for k, rgba in enumerate(PLANAR_JOINT_RGBA.values()):
             # Nearly parallel columns would hide each other: each later arrow is thinner and a
             # little nearer the camera (-y), so all three stay visible.
@@ -177,7 +199,7 @@ def planar_jacobian_demo(q=None, width: int = 480, height: int = 360) -> Jacobia
     view = MujocoView(model, data, camera="side", width=width, height=height, overlays=[columns_overlay])
 
     def refresh(q_now) -> None:
-        J_pos = arm.site_jacobian()[0]
+        J_pos = current_J_pos()
         points = np.vstack([data.xpos[bodies], data.site_xpos[tip]])[:, [0, 2]]
         plot.draw(points, task_rows(J_pos, "xz"))
         readout.value = planar_readout_html(q_now, J_pos)
@@ -185,7 +207,7 @@ def planar_jacobian_demo(q=None, width: int = 480, height: int = 360) -> Jacobia
     panel = JointSliders(model, data, view=view, on_change=[refresh])
     box = widgets.HBox([widgets.VBox([widgets.HBox([view.image, plot.view.image]), panel.widget]), readout])
     demo = JacobianDemo(box, images=[view.image, plot.view.image], controls=panel.sliders, caption=readout,
-                        arm=arm, view=view, panel=panel, plot=plot)
+                        arm=arm, view=view, panel=panel, plot=plot, jacobian=jacobian)
     panel.set(panel.q)  # first frame, plot and readout
     return demo
 
@@ -309,3 +331,38 @@ def linearisation_figure(norms: np.ndarray, errors: Mapping[str, np.ndarray],
     ax.grid(True, which="major", lw=0.3)
     ax.legend(fontsize=8, loc="lower right")
     return StaticFigure(fig, "relative error of the linear prediction")
+
+
+def velocity_force_figure(J_xz: np.ndarray, label: str = "") -> StaticFigure:
+    """The velocity ellipse {J q̇ : ‖q̇‖ = 1} and the force ellipse {F : ‖Jᵀ F‖ = 1} of a (2, n) Jacobian.
+
+    Two panels, each centred on the tip and in its own unit (m/s per rad/s; N per N·m), with the
+    semi-axes drawn: the same directions u_i, lengths σ_i on the left and 1/σ_i on the right.
+    """
+    from matplotlib.figure import Figure
+
+    m, fe = manipulability(J_xz), force_ellipsoid(J_xz)
+    t = np.linspace(0.0, 2 * np.pi, 181)
+    circle = np.vstack([np.cos(t), np.sin(t)])
+    fig = Figure(figsize=(6.4, 3.2), dpi=DPI, layout="constrained")
+    panels = ((m.axes, "velocity ellipse: axes σ_i u_i", "m/s per rad/s"),
+              (fe.axes, "force ellipse: axes u_i / σ_i", "N per N·m"))
+    for i, (axes, title, unit) in enumerate(panels):
+        ax = fig.add_subplot(1, 2, i + 1)
+        outline = axes @ circle
+        ax.fill(outline[0], outline[1], facecolor=("tab:purple", "tab:red")[i], alpha=0.18, edgecolor="0.3")
+        for k, colour in enumerate(("tab:red", "tab:blue")):
+            ax.plot([0, axes[0, k]], [0, axes[1, k]], color=colour, lw=1.6, label=f"axis {k + 1}: {np.linalg.norm(axes[:, k]):.3g}")
+        r = 1.1 * float(np.abs(outline).max())
+        ax.set_xlim(-r, r)
+        ax.set_ylim(-r, r)
+        ax.set_aspect("equal")
+        ax.set_xlabel(f"x [{unit}]", fontsize=8)
+        ax.set_ylabel(f"z [{unit}]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(True, lw=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+        ax.set_title(title, fontsize=9)
+    if label:
+        fig.suptitle(label, fontsize=9)
+    return StaticFigure(fig, "velocity and force ellipses")

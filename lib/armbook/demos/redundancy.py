@@ -14,7 +14,7 @@ The static figures (:func:`iteration_figure`, :func:`distance_distribution_figur
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 import ipywidgets as widgets
 import numpy as np
@@ -228,19 +228,20 @@ class SelfMotionPlot:
 
 
 def self_motion_explorer(keyframe: str = "folded", direction=SELF_MOTION_DIRECTION, *, h: float = 0.02,
-                         s_max: float = 2 * math.pi) -> Demo:
+                         s_max: float = 2 * math.pi, projector: Callable | None = None) -> Demo:
     """The planar 3-link arm moved through its null space by an ``s`` slider, its tip held still.
 
     Two paths are integrated once, from the model's ``keyframe`` both ways until a joint limit: with a
     position-IK correction after every null-space step, and without (pure q ← q + h N z).
     The slider picks the stored configuration nearest to s on the corrected path; the red
     cross in the drawing is where the uncorrected path has carried the tip by then. The
-    readout prints both drifts.
+    readout prints both drifts. ``projector`` (J -> N): the reader's own null-space projector for
+    the integration (default :func:`armbook.redundancy.nullspace_projector`).
     """
     arm = ArmState.load("planar_3link", "tip", keyframe=keyframe)
     model, data = arm.model, arm.data
     q_start = arm.q
-    motion = SelfMotion(model, "tip", plane="xz")
+    motion = SelfMotion(model, "tip", plane="xz", projector=projector)
     corrected = motion.path(q_start, direction, h=h, s_max=s_max, correct=True)
     pure = motion.path(q_start, direction, h=h, s_max=s_max, correct=False)
     p_hold_world = np.array([corrected.p_hold[0], 0.0, corrected.p_hold[1]])

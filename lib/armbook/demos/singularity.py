@@ -59,8 +59,11 @@ class SweepCurves:
     """
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, eps_grid, dx=SWEEP_DX, lam: float = SWEEP_LAMBDA,
-                 figsize=(4.4, 3.4)) -> None:
+                 figsize=(4.4, 3.4), pinv=pinv_step, dls=dls_step) -> None:
+        """``pinv(J, dx)`` and ``dls(J, dx, lam)`` make the measured steps: the library's by default, a
+        reader's own functions in the write-it-yourself cell."""
         self.model, self.data = model, data
+        self.pinv_fn, self.dls_fn = pinv, dls
         self.joints = scalar_joints(model)
         self.eps_grid = np.asarray(eps_grid, float)
         self.dx3 = np.asarray(dx, float)
@@ -69,7 +72,7 @@ class SweepCurves:
         lost = [lost_direction(J) for J in self.J]
         self.sigma = np.array([s for s, _, _ in lost])
         self.dx_lost = np.array([abs(u @ self.dx) for _, u, _ in lost])  # |u_min · Δx| (m)
-        self.pinv = np.array([np.linalg.norm(pinv_step(J, self.dx)) for J in self.J])
+        self.pinv = np.array([np.linalg.norm(self.pinv_fn(J, self.dx)) for J in self.J])
         self.view = FigureView(figsize=figsize)
         ax = self.view.ax
         ax.set_xscale("log")
@@ -98,7 +101,7 @@ class SweepCurves:
 
     def dls_norms(self, lam: float) -> np.ndarray:
         """Measured ‖Δq_DLS‖ (rad) over the ε grid for damping λ."""
-        return np.array([np.linalg.norm(dls_step(J, self.dx, lam)) for J in self.J])
+        return np.array([np.linalg.norm(self.dls_fn(J, self.dx, lam)) for J in self.J])
 
     def set_lambda(self, lam: float, refresh: bool = True) -> None:
         self.lam = float(lam)

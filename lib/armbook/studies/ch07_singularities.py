@@ -18,10 +18,12 @@ import numpy as np
 from armbook._checks import finite_number, finite_vector
 from armbook.arm import ArmState
 from armbook.errors import InputValueError
-from armbook.jacobian import motion_plane, task_rows
+from armbook.jacobian import PLANE_ROWS, motion_plane, task_rows
 from armbook.joints import Joint, check_q, path_joints
 from armbook.singularity import (
     PINV_RCOND,
+    adaptive_damping,
+    adaptive_dls_step,
     dls_step,
     pinv_step,
     sigma_min,
@@ -33,6 +35,10 @@ from armbook.so3 import wrap_angle
 SWEEP_EPS = (0.3, 0.1, 0.03, 0.01, 0.003, 0.001)
 SWEEP_DX = (0.0, 0.0, 0.01)
 SWEEP_LAMBDA = 0.02
+#: Adaptive damping on the same sweep: no damping above σ₀ = 0.04 m/rad, λ rising to 0.02 m/rad at σ_min = 0.
+#: The sweep is extended by two less-bent poses (ε = 1 and 0.5 rad), so that σ_min also lies above σ₀.
+ADAPTIVE_THRESHOLD = 0.04
+ADAPTIVE_EPS = (1.0, 0.5) + SWEEP_EPS
 
 
 # --- the planar sweep --------------------------------------------------------------------------
@@ -112,6 +118,54 @@ def format_sweep_table(rows: Sequence[SweepRow], lam: float = SWEEP_LAMBDA) -> s
              f"{f'‖Δq‖ DLS λ={lam:g} [rad]':>22}", "-" * 78]
     for r in rows:
         lines.append(f"{r.eps:>8g} | {r.sigma_min:>13.5f} | {r.dq_pinv:>15.3f} | {r.dq_pinv_deg:>7.0f} | {r.dq_dls:>22.4f}")
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class StrategyRow:
+    """One pose of the strategy comparison: ε (rad), σ_min (m/rad), the adaptive λ (m/rad), and for
+    each strategy ("pinv", "DLS", "adaptive") the step size ‖Δq‖ (rad) and the linear task error
+    ‖J Δq - Δx‖ (m)."""
+
+    eps: float
+    sigma_min: float
+    lam_adaptive: float
+    dq: dict[str, float]
+    error: dict[str, float]
+
+
+def strategy_sweep(model: mujoco.MjModel, data: mujoco.MjData, eps_values: Sequence[float] = ADAPTIVE_EPS,
+                   dx=SWEEP_DX, lam: float = SWEEP_LAMBDA, threshold: float = ADAPTIVE_THRESHOLD,
+                   lam_max: float = SWEEP_LAMBDA) -> list[StrategyRow]:
+    """pinv, DLS with a fixed λ and adaptive DLS (λ from σ_min) at q = (ε, -ε, ε/2) for the tool step dx (3-D, m).
+
+    The steps use the 2x3 in-plane Jacobian, so that σ_min (and with it the adaptive λ) is the
+    in-plane one.
+    """
+    dx = finite_vector("dx", dx, 3)
+    rows = []
+    for eps in eps_values:
+        J, plane = planar_jacobian(model, data, near_straight_q(eps))
+        d = dx[list(PLANE_ROWS[plane])]
+        s = float(singular_values(J)[-1])
+        steps = {"pinv": pinv_step(J, d), "DLS": dls_step(J, d, lam), "adaptive": adaptive_dls_step(J, d, threshold, lam_max)}
+        rows.append(StrategyRow(float(eps), s, adaptive_damping(s, threshold, lam_max),
+                                {k: float(np.linalg.norm(v)) for k, v in steps.items()},
+                                {k: float(np.linalg.norm(J @ v - d)) for k, v in steps.items()}))
+    return rows
+
+
+def format_strategy_table(rows: Sequence[StrategyRow]) -> str:
+    """The strategy comparison as text: ‖Δq‖ in rad, the task error in mm."""
+    names = ("pinv", "DLS", "adaptive")
+    lines = [f"{'ε [rad]':>7} | {'σ_min':>7} | {'λ adapt':>7} | " + " | ".join(f"{f'‖Δq‖ {n}':>13}" for n in names)
+             + " | " + " | ".join(f"{f'error {n}':>12}" for n in names[1:]),
+             f"{'':>7} | {'[m/rad]':>7} | {'[m/rad]':>7} | " + " | ".join(f"{'[rad]':>13}" for _ in names)
+             + " | " + " | ".join(f"{'[mm]':>12}" for _ in names[1:]), "-" * 107]
+    for r in rows:
+        lines.append(f"{r.eps:>7g} | {r.sigma_min:>7.4f} | {r.lam_adaptive:>7.4f} | "
+                     + " | ".join(f"{r.dq[n]:>13.4f}" for n in names)
+                     + " | " + " | ".join(f"{1000 * r.error[n]:>12.3f}" for n in names[1:]))
     return "\n".join(lines)
 
 

@@ -22,8 +22,10 @@ from armbook.so3 import angle_difference
 class StrategyStats:
     """How one selection strategy did over many (current q, target pose) pairs.
 
-    ``mean_motion``: mean ‖Δq‖ (rad); ``mean_weighted``: mean weighted motion (rad, with the
-    least-motion weights); ``mean_largest``: mean of the largest single-joint move (rad);
+    ``mean_motion``: mean ‖Δq‖ (rad); ``mean_weighted``: mean weighted motion sqrt(Σ w_k Δq_k²) with
+    the least-motion weights (the mass each joint swings, kg) divided by their mean, so that w_k is
+    dimensionless and the result is in rad, comparable with ``mean_motion`` (with the raw weights
+    in kg it would be in √kg·rad); ``mean_largest``: mean of the largest single-joint move (rad);
     ``agrees_with_nearest``: fraction of cases in which it chose the same branch as "nearest";
     ``none``: cases with no solution it could take.
     """
@@ -50,7 +52,7 @@ def compare_strategies(results: Sequence[AnalyticIK], Q_current, strategies: Seq
             stats.append(StrategyStats(s, math.nan, math.nan, math.nan, math.nan, len(Q_current)))
             continue
         dq = np.array([p.q - q for p, _, q in rows])
-        w = rows[0][0].space.weights
+        w = rows[0][0].space.weights / rows[0][0].space.weights.mean()  # dimensionless: the mean joint counts 1
         stats.append(StrategyStats(
             s, float(np.linalg.norm(dq, axis=1).mean()), float(np.sqrt((w * dq**2).sum(axis=1)).mean()),
             float(np.abs(dq).max(axis=1).mean()),

@@ -1,0 +1,96 @@
+"""The book's outline, read from the notebooks: each chapter's core, exercises and deep dives.
+
+A chapter's **core** is every cell before its first ``## Deep dive: ...`` heading; the deep
+dives come after the summary and nothing later depends on them. Exercises are the headings
+``## Exercise N.k: ...``, write-it-yourself cells the headings ``## Write it yourself: ...``.
+Text inside ``<details>`` (hints, solutions, answers) is folded away and not counted as reading.
+
+The reading time is an estimate with one stated assumption: technical prose read with its
+cells run at :data:`WORDS_PER_MINUTE`; practice time is :data:`MINUTES_PER_EXERCISE` for each
+exercise and write-it-yourself cell. The front page prints this table; the tests check the
+structure it reads.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import nbformat
+
+from armbook.export import book_notebooks
+
+#: Words of core prose per minute of reading, cells run and looked at included (an assumption).
+WORDS_PER_MINUTE = 100
+#: Minutes for one exercise or write-it-yourself cell (an assumption).
+MINUTES_PER_EXERCISE = 5
+
+EXERCISE = re.compile(r"^## Exercise (\d+)\.(\d+): (.+)$", re.M)
+WRITE_IT = re.compile(r"^## Write it yourself: (.+)$", re.M)
+DEEP_DIVE = re.compile(r"^## Deep dive: (.+)$", re.M)
+_FOLDED = re.compile(r"<details>.*?</details>", re.S)
+
+
+@dataclass(frozen=True)
+class ChapterOutline:
+    """What one notebook holds: its title, the size of its core and its practice and deep dives."""
+
+    notebook: str
+    title: str
+    core_words: int
+    core_lines: int
+    exercises: tuple[str, ...]
+    write_it_yourself: tuple[str, ...]
+    deep_dives: tuple[str, ...]
+
+    @property
+    def reading_minutes(self) -> int:
+        """Core words / WORDS_PER_MINUTE, rounded up to whole minutes."""
+        return math.ceil(self.core_words / WORDS_PER_MINUTE)
+
+    @property
+    def practice_minutes(self) -> int:
+        """MINUTES_PER_EXERCISE for every exercise and write-it-yourself cell."""
+        return MINUTES_PER_EXERCISE * (len(self.exercises) + len(self.write_it_yourself))
+
+
+def chapter_outline(path: Path | str) -> ChapterOutline:
+    """Read the outline of one notebook (``path`` to its ``.ipynb``)."""
+    path = Path(path)
+    cells = [c for c in nbformat.read(path, as_version=4).cells if c.cell_type == "markdown"]
+    text = "\n".join(c.source for c in cells)
+    title = next((line[2:].strip() for line in text.splitlines() if line.startswith("# ")), path.stem)
+    core = []
+    for cell in cells:
+        if DEEP_DIVE.search(cell.source):
+            break
+        core.append(_FOLDED.sub("", cell.source))
+    return ChapterOutline(
+        notebook=path.name,
+        title=title,
+        core_words=sum(len(s.split()) for s in core),
+        core_lines=sum(len(s.splitlines()) for s in core),
+        exercises=tuple(f"{m[0]}.{m[1]}: {m[2]}" for m in EXERCISE.findall(text)),
+        write_it_yourself=tuple(WRITE_IT.findall(text)),
+        deep_dives=tuple(DEEP_DIVE.findall(text)),
+    )
+
+
+def book_outline(folder: Path | None = None) -> list[ChapterOutline]:
+    """The outline of every chapter (the front page, ``00_...``, left out), in reading order."""
+    return [chapter_outline(p) for p in book_notebooks(folder) if not p.name.startswith("00_")]
+
+
+def learning_map_table(outlines: list[ChapterOutline]) -> str:
+    """A Markdown table: chapter, core reading time, practice, and the deep dives."""
+    rows = ["| Chapter | Core reading | Practice | Deep dives (optional) |", "|---|---|---|---|"]
+    for o in outlines:
+        practice = (f"{len(o.exercises)} exercises" if o.exercises else "none") + (
+            f", {len(o.write_it_yourself)} write-it-yourself" if o.write_it_yourself else "")
+        minutes = f" (~{o.practice_minutes} min)" if o.practice_minutes else ""
+        dives = "; ".join(o.deep_dives) or "none"
+        rows.append(f"| [{o.title}]({o.notebook}) | ~{o.reading_minutes} min ({o.core_words} words) | "
+                    f"{practice}{minutes} | {dives} |")
+    return "\n".join(rows)

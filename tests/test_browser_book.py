@@ -12,7 +12,7 @@ from html.parser import HTMLParser
 
 import nbformat
 import pytest
-from armbook.export import book_notebooks, export_book, page_name
+from armbook.export import book_notebooks, build_book, page_name
 from browser import CHROMIUM_ARGS, require_browser
 
 NOTEBOOK_OF = {page_name(p): p for p in book_notebooks()}
@@ -22,7 +22,7 @@ PAGES = list(NOTEBOOK_OF)
 @pytest.fixture(scope="module")
 def book(tmp_path_factory):
     out = tmp_path_factory.mktemp("book")
-    export_book(out)
+    build_book(out)
     return out
 
 
@@ -45,8 +45,9 @@ def open_page(context, url):
     page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
     page.on("requestfailed", lambda r: problems.append(f"failed request: {r.url}"))
     page.goto(url)
-    page.wait_for_selector("body[data-mathjax-done]", timeout=60_000)
     page.wait_for_load_state("load")
+    if page.locator('script[src*="mathjax/MathJax.js"]').count():  # Sphinx loads MathJax where there is math
+        page.wait_for_selector("body[data-mathjax-done]", timeout=60_000)
     return page, problems
 
 
@@ -91,9 +92,20 @@ def test_navigation_links_follow_reading_order(book):
     index = (book / "index.html").read_text()
     for name in chapters:
         assert f'href="{name}"' in index
-    for before, after in zip(chapters, chapters[1:]):
-        assert f'rel="next" href="{after}"' in (book / before).read_text()
-        assert f'rel="prev" href="{before}"' in (book / after).read_text()
+    order = ["index.html", *chapters]
+    for before, after in zip(order, order[1:]):
+        assert re.search(rf'<link rel="next"[^>]*href="{after}"', (book / before).read_text()), f"{before} -> {after}"
+        assert re.search(rf'<link rel="prev"[^>]*href="{before}"', (book / after).read_text()), f"{after} <- {before}"
+
+
+def test_search_works_from_disk(book, offline_context):
+    """Sphinx's full-text search, opened from file:// with the network off, finds the Jacobian chapter."""
+    page, problems = open_page(offline_context, (book / "search.html").as_uri() + "?q=pseudo-inverse")
+    page.wait_for_selector("#search-results li", timeout=30_000)
+    hits = page.locator("#search-results li a").evaluate_all("links => links.map(a => a.getAttribute('href'))")
+    assert any(h.startswith("07_singularities.html") for h in hits), hits
+    assert problems == []
+    page.close()
 
 
 class _VisibleText(HTMLParser):

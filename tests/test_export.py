@@ -1,15 +1,19 @@
-"""The HTML export: a page per notebook, an index, no error output, no dead widgets."""
+"""The HTML book: a page per notebook, an index, no error output, no dead widgets, every link and
+anchor resolved, search and math from inside the book."""
 
 import re
+from html.parser import HTMLParser
 
 import nbformat
 import pytest
 from armbook.export import (
     WIDGET_MIME,
     book_notebooks,
-    export_book,
+    build_book,
     external_resources,
+    heading_anchor,
     page_name,
+    rewrite_links,
     strip_live_widgets,
 )
 
@@ -17,7 +21,7 @@ from armbook.export import (
 @pytest.fixture(scope="module")
 def exported(tmp_path_factory):
     out = tmp_path_factory.mktemp("html")
-    export_book(out)
+    build_book(out)
     return out
 
 
@@ -35,8 +39,9 @@ def test_pages_hold_no_errors_and_no_live_widgets(exported, nb):
     html = (exported / page_name(nb)).read_text()
     assert "Traceback (most recent call last)" not in html
     assert external_resources(html) == [], "a page must load nothing from the network"
-    assert not re.search(r'href="(?!https?:)[^"]*\.ipynb', html), "links between notebooks must point at the pages"
-    assert 'data-mime-type="application/vnd.jupyter.stderr"' not in html
+    assert not re.search(r'href="(?!https?:|_sources/)[^"]*\.ipynb', html), "links between notebooks must point at the pages"
+    assert "output stderr" not in html
+
     assert WIDGET_MIME not in html
 
 
@@ -60,9 +65,68 @@ def test_strip_keeps_fallback_and_notes_missing_ones():
 
 
 def test_mathjax_is_shipped_with_the_book(exported):
-    assert (exported / "mathjax" / "MathJax.js").exists()
+    assert (exported / "_static" / "mathjax" / "MathJax.js").exists()
     html = (exported / "04_workspace.html").read_text()
-    assert 'src="mathjax/MathJax.js' in html
+    assert 'src="_static/mathjax/MathJax.js' in html
+
+
+def test_search_and_the_sidebar_come_with_the_book(exported):
+    index = (exported / "searchindex.js").read_text()
+    assert "jacobian" in index.lower() and "06_jacobian" in index
+    page = (exported / "06_jacobian.html").read_text()
+    assert 'href="search.html"' in page and 'class="bd-sidebar-primary' in page
+    assert 'href="_sources/06_jacobian.ipynb"' in page, "the download button offers the notebook"
+
+
+class _Links(HTMLParser):
+    """Every href and every id of a page."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.hrefs: list[str] = []
+        self.ids: set[str] = set()
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if attrs.get("id"):
+            self.ids.add(attrs["id"])
+        if tag == "a" and attrs.get("href"):
+            self.hrefs.append(attrs["href"])
+
+
+def links_of(path):
+    parser = _Links()
+    parser.feed(path.read_text(encoding="utf-8"))
+    return parser
+
+
+def test_every_link_between_pages_and_every_anchor_resolves(exported):
+    """In-page links (chapter 10's rows) and links to other chapters land on a page and an id that exist."""
+    pages = {p.name: links_of(p) for p in exported.glob("*.html")}
+    anchors = 0
+    for name, links in pages.items():
+        for href in links.hrefs:
+            if re.match(r"(https?:|mailto:|_static/|_sources/|_images/|javascript:)", href):
+                continue
+            target, _, anchor = href.partition("#")
+            target = target or name
+            assert target in pages, f"{name}: link to a missing page {href!r}"
+            if anchor:
+                anchors += 1
+                assert anchor in pages[target].ids, f"{name}: link {href!r} points at no heading of {target}"
+    assert anchors > 20
+    assert 'href="08_inverse_kinematics.html"' in (exported / "11_concept_map.html").read_text(), \
+        "the glossary's chapter links (a Markdown output) lead to the pages"
+
+
+def test_jupyterlab_anchors_become_myst_anchors():
+    assert heading_anchor("Row-1:-no-convergence,-the-joints-jump") == "row-1-no-convergence-the-joints-jump"
+    assert heading_anchor("Row-5:-a-stale-or-all-zero-Jacobian") == "row-5-a-stale-or-all-zero-jacobian"
+    text = ("see [row 1](#Row-1:-no-convergence,-the-joints-jump), [chapter 10](10_troubleshooting.ipynb#Row-2:-x), "
+            "[home](00_index.ipynb), [MuJoCo](https://mujoco.org/#Top) and ![a](pic.png)")
+    assert rewrite_links(text) == (
+        "see [row 1](#row-1-no-convergence-the-joints-jump), [chapter 10](10_troubleshooting.ipynb#row-2-x), "
+        "[home](index.ipynb), [MuJoCo](https://mujoco.org/#Top) and ![a](pic.png)")
 
 
 def test_external_resources_finds_network_loads():

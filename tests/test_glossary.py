@@ -6,7 +6,7 @@ import nbformat
 import pytest
 from nbconvert.filters import markdown2html
 
-from armbook.export import rewrite_notebook_links
+from armbook.export import rewrite_links
 from armbook.glossary import (CONCEPTS, GLOSSARY, NOTEBOOKS_DIR, CheckReport, Entry, check_entries, markdown_table,
                               resolve)
 
@@ -81,10 +81,13 @@ def test_render_holds_every_term_and_link():
     assert "In MuJoCo" in markdown_table(CONCEPTS) and "In MuJoCo" not in markdown_table(GLOSSARY)
 
 
-def test_render_links_become_pages_in_the_html_book():
-    html = rewrite_notebook_links(markdown2html(markdown_table(CONCEPTS)))
-    assert 'href="08_inverse_kinematics.html"' in html
-    assert ".ipynb" not in html
+def test_render_links_are_plain_notebook_links_that_the_html_book_resolves():
+    """JupyterLab opens ``08_....ipynb`` links; the book's build leaves them as they are and MyST
+    turns them into its pages (tests/test_export.py checks the built page)."""
+    markdown = markdown_table(CONCEPTS)
+    assert rewrite_links(markdown) == markdown
+    html = markdown2html(markdown)
+    assert 'href="08_inverse_kinematics.ipynb"' in html
     assert "<table>" in html and html.count("<tr>") == len(CONCEPTS) + 1
     glossary_html = markdown2html(markdown_table(GLOSSARY))
     assert "|L1 - L2|" in glossary_html and glossary_html.count("<tr>") == len(GLOSSARY) + 1  # escaped pipes survive

@@ -1,54 +1,67 @@
-"""Export the book to a self-contained static HTML site: it works from a USB stick, offline.
+"""Build the book as a static HTML site with Sphinx, MyST-NB and sphinx-book-theme, offline.
 
     python -m armbook.export [--out build/html] [notebook.ipynb ...]
 
-Nothing is executed: the pages show the outputs committed with the notebooks.
+Nothing is executed: the pages show the outputs committed with the notebooks. The stack gives
+the sidebar, full-text search (which works from disk), per-page contents, previous/next links,
+dark mode and a download button; this module only prepares the sources:
 
-* The front page (``00_index``) becomes ``index.html``; every chapter gets previous / contents
-  / next links, in reading order (the order of the file names).
-* Links between notebooks (``04_workspace.ipynb``) are rewritten to the exported pages.
-* Math is typeset in the browser by a MathJax copied into the book (from the
-  ``jupyter-server-mathjax`` package) with its own STIX-Web fonts.
-  Nothing is fetched from the network: the require.js tag nbconvert adds is removed, and
-  :func:`external_resources` lists anything a page would still load from outside.
-* Live widget views are dropped, because without a kernel they would be dead boxes; a demo
-  that recorded a kernel-free scrubber (:mod:`armbook.interactive`) keeps it as HTML, and a widget
-  with no fallback is replaced by a note that says so.
+* the front page (``00_index``) becomes ``index.html`` and gets the book's table of contents
+  (the chapters in reading order, the order of their file names);
+* links between notebooks keep working: ``00_index.ipynb`` is renamed with the front page, and
+  JupyterLab-style anchors (``#Row-1:-no-convergence,-the-joints-jump``) become the anchors that
+  MyST gives the same heading (``#row-1-no-convergence-the-joints-jump``);
+* live widget views are dropped, because without a kernel they would be dead boxes; a demo that
+  recorded a kernel-free scrubber (:mod:`armbook.interactive`) keeps it as HTML, and a widget
+  with no fallback is replaced by a note that says so;
+* math is typeset by a MathJax shipped inside the book (from the ``jupyter-server-mathjax``
+  package, with its STIX-Web fonts), so no page loads anything from the network.
+
+Every Sphinx warning (a broken link, an unknown anchor) fails the build.
 """
 
 from __future__ import annotations
 
 import argparse
-import html
+import io
 import re
 import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import nbformat
-from nbconvert import HTMLExporter
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS_DIR = REPO_ROOT / "notebooks"
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
 NO_FALLBACK_NOTE = "<p><em>[An interactive widget: open this notebook in JupyterLab to use it.]</em></p>"
 FRONT_PAGE = "00_index"
+STATIC = "_static"
 MATHJAX_DIR = "mathjax"
-MATHJAX_URL = f"{MATHJAX_DIR}/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"
-# The packaged MathJax carries the STIX-Web fonts only (not MathJax's TeX fonts): say so, so that
-# it never asks for files it does not have; and its placeholder font "about:blank" is replaced,
-# since browsers refuse it from file://.
-MATHJAX_CONFIG = """<script type="text/x-mathjax-config">
-MathJax.Hub.Config({ "HTML-CSS": { availableFonts: ["STIX-Web"], preferredFont: "STIX-Web", webFont: "STIX-Web",
-                                   imageFont: null,
-                                   styles: { "@font-face": { "font-family": "MathJax_Blank", src: "local('MathJax_Blank')" } } },
-                     showMathMenu: false });
-MathJax.Hub.Queue(function () { document.body.setAttribute("data-mathjax-done", "1"); });
-</script>
+#: Sets ``data-mathjax-done`` on the page's body once MathJax has typeset it (the browser tests wait for it).
+MATHJAX_DONE_JS = """(function () {
+  // MathJax loads asynchronously (and MyST-NB sets window.MathJax to a MathJax 3 config of its own):
+  // wait for MathJax 2's Hub, then mark the page when it has typeset everything.
+  const wait = setInterval(function () {
+    if (window.MathJax && MathJax.Hub && MathJax.Hub.Register) {
+      clearInterval(wait);
+      MathJax.Hub.Register.StartupHook("End", function () { document.body.setAttribute("data-mathjax-done", "1"); });
+    }
+  }, 20);
+})();
 """
-NAV_STYLE = ("display:flex;justify-content:space-between;max-width:1000px;margin:12px auto;padding:6px 12px;"
-             "font-family:sans-serif;border:1px solid #ddd;border-radius:4px;background:#fafafa")
+#: MathJax 2 reads the math Sphinx writes (``\\(...\\)`` in ``class="math"``) and uses the STIX-Web
+#: fonts the package ships (not its TeX fonts); the placeholder font "about:blank" is replaced,
+#: since browsers refuse it from file://.
+MATHJAX2_CONFIG = {
+    "tex2jax": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]], "processEscapes": True,
+                "processClass": "math|output_area", "ignoreClass": "document"},
+    "HTML-CSS": {"availableFonts": ["STIX-Web"], "preferredFont": "STIX-Web", "webFont": "STIX-Web", "imageFont": None,
+                 "styles": {"@font-face": {"font-family": "MathJax_Blank", "src": "local('MathJax_Blank')"}}},
+    "showMathMenu": False,
+}
 
 
 def book_root() -> Path:
@@ -86,23 +99,135 @@ def strip_live_widgets(nb: nbformat.NotebookNode) -> int:
     return removed
 
 
-def title_of(nb: nbformat.NotebookNode, fallback: str) -> str:
-    """The first Markdown heading of the notebook, without the leading #s."""
-    for cell in nb.cells:
-        if cell.cell_type == "markdown":
-            for line in cell.source.splitlines():
-                if line.startswith("#"):
-                    return line.lstrip("#").strip()
-    return fallback
+def heading_anchor(jupyterlab_anchor: str) -> str:
+    """The anchor MyST gives a heading, from the anchor JupyterLab gives it.
+
+    JupyterLab keeps the heading's text with spaces turned into ``-``
+    (``Row-1:-no-convergence,-the-joints-jump``); MyST lower-cases it, drops punctuation and
+    joins the words with ``-`` (``row-1-no-convergence-the-joints-jump``).
+    """
+    words = re.sub(r"[^\w\- ]", "", jupyterlab_anchor.replace("-", " ")).split()
+    return "-".join(words).lower()
 
 
-def rewrite_notebook_links(body: str) -> str:
-    """Point relative links to ``NN_name.ipynb`` (optionally with ``#anchor``) at the exported pages."""
+def rewrite_links(markdown: str, to_pages: bool = False) -> str:
+    """Markdown links for the book: the front page's new name, and MyST's heading anchors.
+
+    ``(00_index.ipynb)`` becomes ``(index.ipynb)``; ``(10_troubleshooting.ipynb#Row-1:-...)`` and
+    ``(#Row-1:-...)`` get the anchor :func:`heading_anchor` computes. Web links stay as they are.
+    With ``to_pages`` (for Markdown that a cell *printed*, which MyST-NB does not resolve), links
+    to notebooks point at their pages directly: ``(08_inverse_kinematics.html)``.
+    """
     def fix(match: re.Match) -> str:
-        target, anchor = match.group(2), match.group(3) or ""
-        return f'{match.group(1)}"{page_name(target)}{anchor}"'
+        target, anchor = match.group(1), match.group(2)
+        if target == f"{FRONT_PAGE}.ipynb":
+            target = "index.ipynb"
+        if to_pages and target.endswith(".ipynb"):
+            target = page_name(target)
+        return f"]({target}{'#' + heading_anchor(anchor) if anchor is not None else ''})"
 
-    return re.sub(r'(href=)"(?!https?:)([^"#]+?\.ipynb)(#[^"]*)?"', fix, body)
+    return re.sub(r"\]\((?!https?:|mailto:)([^()\s#]*?(?:\.ipynb)?)(?:#([^()\s]+))?\)", fix, markdown)
+
+
+def toctree(chapters: list[str]) -> str:
+    """The hidden table of contents that gives the book its sidebar and previous/next order."""
+    return "```{toctree}\n:hidden:\n:maxdepth: 1\n\n" + "\n".join(chapters) + "\n```"
+
+
+def prepare_sources(notebooks: list[Path], src: Path) -> list[str]:
+    """Write the notebooks, ready for Sphinx, into ``src``; return the chapters' document names."""
+    chapters = [p.stem for p in notebooks if p.stem != FRONT_PAGE]
+    front = None
+    for path in notebooks:
+        nb = nbformat.read(path, as_version=4)
+        strip_live_widgets(nb)
+        for cell in nb.cells:
+            if cell.cell_type == "markdown":
+                cell.source = rewrite_links(cell.source)
+            for out in cell.get("outputs", []):
+                if "text/markdown" in out.get("data", {}):
+                    out["data"]["text/markdown"] = rewrite_links(out["data"]["text/markdown"], to_pages=True)
+        if path.stem == FRONT_PAGE:
+            front = nb
+        else:
+            nbformat.write(nb, src / path.name)
+    if front is None:  # a partial export still gets a front page
+        front = nbformat.v4.new_notebook()
+        front.cells.append(nbformat.v4.new_markdown_cell("# armbook\n\nThe chapters of this export."))
+    front.cells.append(nbformat.v4.new_markdown_cell(toctree(chapters)))
+    nbformat.write(front, src / "index.ipynb")
+    return chapters
+
+
+def copy_mathjax(static: Path) -> Path:
+    """Copy MathJax's files from the installed jupyter-server-mathjax package into ``static``."""
+    try:
+        import jupyter_server_mathjax
+    except ImportError as err:
+        raise RuntimeError("the HTML book needs the package jupyter-server-mathjax (pip install -e '.[html]')") from err
+    target = static / MATHJAX_DIR
+    shutil.copytree(Path(jupyter_server_mathjax.__file__).parent / "static", target,
+                    ignore=shutil.ignore_patterns("*.md"), dirs_exist_ok=True)
+    return target
+
+
+def sphinx_config() -> dict:
+    """The whole Sphinx configuration (there is no conf.py): MyST-NB without execution, the book theme."""
+    return {
+        "project": "armbook",
+        "author": "the armbook authors",
+        "root_doc": "index",
+        "language": "en",
+        "extensions": ["myst_nb"],
+        "exclude_patterns": ["**.ipynb_checkpoints"],
+        "nb_execution_mode": "off",
+        "nb_output_stderr": "remove",
+        "myst_enable_extensions": ["dollarmath", "amsmath"],
+        "myst_heading_anchors": 3,
+        "html_theme": "sphinx_book_theme",
+        "html_title": "armbook",
+        "html_static_path": [STATIC],
+        "html_js_files": [("armbook-mathjax-done.js", {"priority": 200})],
+        "html_context": {"default_mode": "auto"},
+        "html_theme_options": {"home_page_in_toc": True, "show_toc_level": 2, "use_download_button": True},
+        "html_show_sphinx": False,
+        "html_show_search_summary": False,  # summaries are fetched from the pages, which file:// forbids
+        "mathjax_path": f"{MATHJAX_DIR}/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe",
+        "mathjax2_config": MATHJAX2_CONFIG,
+    }
+
+
+def build_book(out_dir: Path, notebooks: list[Path] | None = None, quiet: bool = True) -> list[Path]:
+    """Build ``notebooks`` (default: the whole book) into ``out_dir``; return the chapter pages.
+
+    Raises RuntimeError listing the warnings when Sphinx warns (a broken link, a missing anchor).
+    """
+    from sphinx.application import Sphinx
+    from sphinx.util.console import nocolor
+    from sphinx.util.docutils import docutils_namespace, patch_docutils
+
+    notebooks = sorted(notebooks) if notebooks else book_notebooks()
+    if not notebooks:
+        raise FileNotFoundError(f"no notebooks found in {book_root() / 'notebooks'}")
+    with tempfile.TemporaryDirectory(prefix="armbook-book-") as tmp:
+        src, html = Path(tmp) / "src", Path(tmp) / "html"
+        (src / STATIC).mkdir(parents=True)
+        chapters = prepare_sources(notebooks, src)
+        copy_mathjax(src / STATIC)
+        (src / STATIC / "armbook-mathjax-done.js").write_text(MATHJAX_DONE_JS)
+        warnings = io.StringIO()
+        nocolor()
+        with patch_docutils(None), docutils_namespace():  # as sphinx-build does: one build's docutils state
+            app = Sphinx(str(src), None, str(html), str(Path(tmp) / "doctrees"), "html",
+                         confoverrides=sphinx_config(), status=None if quiet else sys.stdout, warning=warnings,
+                         freshenv=True)
+            app.build()
+        problems = [line for line in warnings.getvalue().splitlines() if "WARNING" in line or "ERROR" in line]
+        if problems:
+            raise RuntimeError("the book has problems:\n" + "\n".join(problems))
+        out_dir.mkdir(parents=True, exist_ok=True)
+        shutil.copytree(html, out_dir, dirs_exist_ok=True)
+    return [out_dir / "index.html"] + [out_dir / f"{c}.html" for c in chapters]
 
 
 def external_resources(body: str) -> list[str]:
@@ -113,108 +238,24 @@ def external_resources(body: str) -> list[str]:
     return loads
 
 
-def navigation(prev_page: tuple[str, str] | None, next_page: tuple[str, str] | None) -> str:
-    """A bar with links to the previous chapter, the contents (front page) and the next chapter."""
-    def link(entry, arrow_left: bool) -> str:
-        if entry is None:
-            return "<span></span>"
-        name, title = entry
-        text = f"&larr; {html.escape(title)}" if arrow_left else f"{html.escape(title)} &rarr;"
-        rel = "prev" if arrow_left else "next"
-        return f'<a class="armbook-{rel}" rel="{rel}" href="{name}">{text}</a>'
-
-    return (f'<nav class="armbook-nav" style="{NAV_STYLE}">{link(prev_page, True)}'
-            f'<a class="armbook-contents" href="index.html">Contents</a>{link(next_page, False)}</nav>')
-
-
-def contents_list(entries: list[tuple[str, str]]) -> str:
-    """The chapters in reading order, as an HTML list (added to the front page)."""
-    items = "\n".join(f'<li><a href="{name}">{html.escape(title)}</a></li>' for name, title in entries)
-    return (f'<div class="armbook-toc" style="max-width:1000px;margin:12px auto;font-family:sans-serif">'
-            f'<h2>Contents</h2><ul style="list-style:none;padding-left:0">{items}</ul>'
-            "<p>Every demo in this HTML book is pre-rendered: drag its slider to explore it; no Python is needed."
-            " To change the code and see live results, open the notebooks in JupyterLab.</p></div>")
-
-
-def render_page(nb: nbformat.NotebookNode, title: str, exporter: HTMLExporter) -> str:
-    """One notebook as an HTML page with offline MathJax and no network loads."""
-    body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": title}})
-    body = body.replace(f'<script src="{exporter.require_js_url}"></script>', "")
-    body = body.replace("<script src=\"" + MATHJAX_URL, MATHJAX_CONFIG + "<script src=\"" + MATHJAX_URL, 1)
-    return rewrite_notebook_links(body)
-
-
-def copy_mathjax(out_dir: Path) -> Path:
-    """Copy MathJax's files from the installed jupyter-server-mathjax package into the book."""
-    try:
-        import jupyter_server_mathjax
-    except ImportError as err:
-        raise RuntimeError("the HTML export needs the package jupyter-server-mathjax (pip install -e '.[html]')") from err
-    source = Path(jupyter_server_mathjax.__file__).parent / "static"
-    target = out_dir / MATHJAX_DIR
-    if target.exists():
-        shutil.rmtree(target)
-    shutil.copytree(source, target, ignore=shutil.ignore_patterns("*.md"))
-    return target
-
-
-def export_book(out_dir: Path, notebooks: list[Path] | None = None) -> list[Path]:
-    """Export ``notebooks`` (default: the whole book) into ``out_dir``; return the pages written."""
-    notebooks = sorted(notebooks) if notebooks else book_notebooks()
-    if not notebooks:
-        raise FileNotFoundError(f"no notebooks found in {book_root() / 'notebooks'}")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    copy_mathjax(out_dir)
-    exporter = HTMLExporter(template_name="lab", mathjax_url=MATHJAX_URL)
-    loaded = []
-    for path in notebooks:
-        nb = nbformat.read(path, as_version=4)
-        strip_live_widgets(nb)
-        loaded.append((path, nb, title_of(nb, path.stem)))
-    chapters = [(page_name(p), t) for p, _, t in loaded if p.stem != FRONT_PAGE]
-    pages = []
-    for k, (path, nb, title) in enumerate(loaded):
-        body = render_page(nb, title, exporter)
-        name = page_name(path)
-        if path.stem == FRONT_PAGE:
-            prev_page, next_page = None, (chapters[0] if chapters else None)
-            extra = contents_list(chapters)
-        else:
-            i = chapters.index((name, title))
-            prev_page = chapters[i - 1] if i > 0 else ("index.html", "Front page")
-            next_page = chapters[i + 1] if i + 1 < len(chapters) else None
-            extra = ""
-        nav = navigation(prev_page, next_page)
-        body = re.sub(r"(<body[^>]*>)", lambda m: m.group(1) + nav, body, count=1)
-        body = body.replace("</body>", extra + nav + "</body>", 1)
-        page = out_dir / name
-        page.write_text(body, encoding="utf-8")
-        pages.append(page)
-    if not any(p.stem == FRONT_PAGE for p, _, _ in loaded):  # a partial export still gets a contents page
-        index = out_dir / "index.html"
-        index.write_text(f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>armbook</title></head>"
-                         f"<body>{contents_list(chapters)}</body></html>", encoding="utf-8")
-        pages.insert(0, index)
-    return pages
-
-
 def folder_size(folder: Path) -> int:
     """Total size in bytes of every file below ``folder``."""
     return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file())
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Export the armbook notebooks to a static, offline HTML book.")
+    parser = argparse.ArgumentParser(description="Build the armbook notebooks into a static, offline HTML book.")
     parser.add_argument("--out", type=Path, default=None,
                         help="output folder (default: build/html in the checkout being exported)")
-    parser.add_argument("notebooks", nargs="*", type=Path, help="notebooks to export (default: all)")
+    parser.add_argument("notebooks", nargs="*", type=Path, help="notebooks to build (default: all)")
     args = parser.parse_args(argv)
     args.out = (args.out or book_root() / "build" / "html").resolve()
     t0 = time.perf_counter()
-    pages = export_book(args.out, args.notebooks)
+    pages = build_book(args.out, args.notebooks)
     seconds = time.perf_counter() - t0
-    print(f"exported {len(pages)} pages to {args.out} in {seconds:.1f} s; "
-          f"{folder_size(args.out) / 1e6:.1f} MB in all ({folder_size(args.out / MATHJAX_DIR) / 1e6:.1f} MB of it MathJax)")
+    mathjax = folder_size(args.out / STATIC / MATHJAX_DIR)
+    print(f"built {len(pages)} pages into {args.out} in {seconds:.1f} s; "
+          f"{folder_size(args.out) / 1e6:.1f} MB in all ({mathjax / 1e6:.1f} MB of it MathJax)")
     print(f"open {args.out / 'index.html'}")
     return 0
 

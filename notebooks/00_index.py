@@ -79,8 +79,8 @@
 #
 # The table below is read from the chapters themselves when this page runs: the words of each
 # chapter's core (hints, solutions and deep dives not counted), its exercises and its deep dives.
-# The times assume about 100 words a minute for technical text read with its cells run, and five
-# minutes per exercise; take them as a guide, not a promise.
+# The times rest on two assumptions, a reading speed for technical text read with its cells run
+# and a time per exercise (both printed under the table); take them as a guide, not a promise.
 
 # %%
 from IPython.display import Markdown

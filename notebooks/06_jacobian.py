@@ -475,12 +475,9 @@ set_q(model6, data6, arm, q6)
 Jp6, Jr6 = site_jacobian(model6, data6, "end_effector", arm)
 T0 = chain6.fk(q6)
 Jp_body, Jr_body = body_jacobian(Jp6, Jr6, T0[:3, :3])
-h = 1e-6
-Np_body, Nr_body = np.zeros((3, 6)), np.zeros((3, 6))
-for k in range(6):
-    T_plus, T_minus = chain6.fk(q6 + h * np.eye(6)[k]), chain6.fk(q6 - h * np.eye(6)[k])
-    Np_body[:, k] = T0[:3, :3].T @ (T_plus[:3, 3] - T_minus[:3, 3]) / (2 * h)
-    Nr_body[:, k] = (so3_log(T0[:3, :3].T @ T_plus[:3, :3]) - so3_log(T0[:3, :3].T @ T_minus[:3, :3])) / (2 * h)
+R0 = T0[:3, :3]
+Np_body = numeric_jacobian(lambda q: R0.T @ chain6.fk(q)[:3, 3], q6, 1e-6, "central")          # seen from the frame at q6
+Nr_body = numeric_jacobian(lambda q: so3_log(R0.T @ chain6.fk(q)[:3, :3]), q6, 1e-6, "central")  # rotation from the right
 print("J_pos in the tool frame [m/rad] (rows: tool x, y, z):")
 print(Jp_body)
 print(f"largest difference from the site-frame finite difference: position {np.abs(Jp_body - Np_body).max():.1e} m/rad, "

@@ -167,3 +167,34 @@ def test_every_scrubber_frame_shows_the_right_text(book, offline_context, name):
                 assert not re.search(r"<[a-z/]|&[a-z]+;|&#", frame["caption"]), f"{where}: markup in the readout"
     assert problems == []
     page.close()
+
+
+def printed_markdown_tables(notebook) -> int:
+    """How many Markdown tables the notebook's cells printed (``Markdown(...)`` outputs)."""
+    outputs = [o for c in nbformat.read(notebook, as_version=4).cells if c.cell_type == "code" for o in c.outputs]
+    return sum(len(re.findall(r"^\|(?:\s*:?-+:?\s*\|)+\s*$", o.get("data", {}).get("text/markdown", ""), re.M))
+               for o in outputs)
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_printed_markdown_reads_as_tables_not_as_markup(book, offline_context, name):
+    """Tables a cell printed (the front page's learning map, chapter 11's glossary) are tables a
+    person reads, with no pipes, dashes, tags or entities of the Markdown behind them."""
+    page, problems = open_page(offline_context, (book / name).as_uri())
+    text = page.evaluate("""() => {  // the prose and tables, without code (which may show <body> on purpose)
+        const main = document.querySelector("main").cloneNode(true);
+        main.querySelectorAll("pre, code, script, style, .MathJax, .MathJax_Display").forEach(el => el.remove());
+        document.body.appendChild(main);
+        const text = main.innerText;
+        main.remove();
+        return text;
+    }""")
+    assert not re.search(r"\|\s*[-—–]{1,3}\s*\|", text), f"{name}: raw Markdown table syntax is shown"
+    assert not re.search(r"<br>|<[a-z]+>|&[a-z]+;|&#", text), f"{name}: markup shown as text"
+    expected = printed_markdown_tables(NOTEBOOK_OF[name])
+    assert page.locator("main table").count() >= expected, f"{name}: {expected} printed tables, fewer rendered"
+    if name == "index.html":
+        rows = page.locator("main table").first.locator("tbody tr").count()
+        assert rows == len(PAGES) - 1, f"the learning map has {rows} rows for {len(PAGES) - 1} chapters"
+    assert problems == []
+    page.close()

@@ -26,6 +26,7 @@ from armbook.frames import invert_transform, make_transform
 from armbook.models import load
 from armbook.planar import fk_2link
 from armbook.so3 import rot_x, rot_z
+from reader_cells import reader_functions
 
 
 @pytest.fixture(scope="module")
@@ -188,28 +189,19 @@ def test_exercise_3_3_malformed_answers_raise(bad, error):
 # --- write it yourself: FK as a product of transforms -------------------------------------------
 
 
-def _notebook_fk(table, drop_base=False, swap=False, drop_tool=False):
-    """The notebook's my_fk, with an optional planted bug."""
-    def Rot_z(angle):
-        return make_transform(rot_z(angle), np.zeros(3))
+#: Planted bugs in the notebook's my_fk: (old text, new text) of its cell.
+BUGS = {
+    "drop_base": ("T_world_tool = table.T_world_dh0", "T_world_tool = np.eye(4)"),
+    "drop_tool": ("return T_world_tool @ table.T_dhn_site", "return T_world_tool"),
+    "swap": ("Rot_z(theta_i) @ Trans(0, 0, row.d) @ Trans(row.a, 0, 0)",
+             "Trans(row.a, 0, 0) @ Rot_z(theta_i) @ Trans(0, 0, row.d)"),
+}
 
-    def Rot_x(angle):
-        return make_transform(rot_x(angle), np.zeros(3))
 
-    def Trans(x, y, z):
-        return make_transform(np.eye(3), [x, y, z])
-
-    def my_fk(q):
-        T_world_tool = np.eye(4) if drop_base else table.T_world_dh0
-        for row, q_i in zip(table.rows, q):
-            theta_i = q_i + row.theta_offset
-            if swap:
-                T_i = Trans(row.a, 0, 0) @ Rot_z(theta_i) @ Trans(0, 0, row.d) @ Rot_x(row.alpha)
-            else:
-                T_i = Rot_z(theta_i) @ Trans(0, 0, row.d) @ Trans(row.a, 0, 0) @ Rot_x(row.alpha)
-            T_world_tool = T_world_tool @ T_i
-        return T_world_tool if drop_tool else T_world_tool @ table.T_dhn_site
-    return my_fk
+def _notebook_fk(table, bug: str | None = None):
+    """The notebook's my_fk, taken from its cell, with an optional planted bug."""
+    namespace = {"np": np, "make_transform": make_transform, "rot_x": rot_x, "rot_z": rot_z, "table": table}
+    return reader_functions("03_forward_kinematics", ("my_fk",), namespace, (BUGS[bug],) if bug else ())[0]
 
 
 def test_compare_fk_accepts_the_library_and_the_notebook(arm6):
@@ -229,13 +221,13 @@ def test_compare_fk_cases_start_at_zero_and_stay_in_the_limits(arm6):
 
 
 @pytest.mark.parametrize("bug,phrase", [
-    ({"drop_base": True}, "without T_world_dh0"),
-    ({"drop_tool": True}, "without T_dh6_tool"),
-    ({"swap": True}, "differ"),
+    ("drop_base", "without T_world_dh0"),
+    ("drop_tool", "without T_dh6_tool"),
+    ("swap", "differ"),
 ])
 def test_compare_fk_rejects_a_planted_bug_and_names_the_case(arm6, bug, phrase):
     _, table = arm6
-    feedback = compare_fk(_notebook_fk(table, **bug))
+    feedback = compare_fk(_notebook_fk(table, bug))
     text = str(feedback)
     assert not feedback.all_correct and "WRONG: for q = (" in text and phrase in text, text
 
@@ -258,7 +250,7 @@ def test_the_dh_demo_reports_the_readers_fk(arm6):
     assert "tool by your FK" in demo.caption.value and "largest difference" in demo.caption.value
     gap = float(demo.caption.value.rsplit("largest difference", 1)[1].split()[0])
     assert gap < 1e-12
-    broken = arm6_dh_frames(fk=_notebook_fk(table, drop_base=True))
+    broken = arm6_dh_frames(fk=_notebook_fk(table, "drop_base"))
     assert float(broken.caption.value.rsplit("largest difference", 1)[1].split()[0]) > 0.05
     with pytest.raises(InputTypeError, match="fk"):
         arm6_dh_frames(fk=42)

@@ -14,6 +14,7 @@ from armbook.exercises.ch06_jacobian import (check_exercise_6_1, check_exercise_
 from armbook.fk import KinematicChain
 from armbook.jacobian import manipulability, numeric_jacobian, task_rows
 from armbook.models import load
+from reader_cells import reader_functions
 
 
 def _chain_tip():
@@ -153,15 +154,7 @@ def test_exercise_6_4_malformed():
 # --- write it yourself: the numeric Jacobian ---------------------------------------------------------
 
 
-def _notebook_version(f, q, eps=1e-6):
-    """The notebook's my_jacobian, as printed there."""
-    f_q = np.asarray(f(q))
-    J = np.zeros((f_q.size, q.size))
-    for k in range(q.size):
-        step = np.zeros(q.size)
-        step[k] = eps
-        J[:, k] = (f(q + step) - f(q - step)) / (2 * eps)
-    return J
+(_notebook_version,) = reader_functions("06_jacobian", ("my_jacobian",), {"np": np})
 
 
 def test_compare_accepts_the_library_and_the_notebook_version():

@@ -11,6 +11,7 @@ from armbook.exercises.ch07_singularities import (EXERCISE_7_2, check_exercise_7
                                                   exercise_7_1_answers, exercise_7_3_answers, exercise_7_4_poses,
                                                   pose_facts, step_cases)
 from armbook.singularity import dls_step, pinv_step
+from reader_cells import reader_functions
 
 
 def rejected(feedback, phrase):
@@ -152,14 +153,8 @@ def test_7_4_malformed(bad):
 # --- write it yourself: compare_steps ----------------------------------------------------------------------
 
 
-def notebook_pinv_step(J, dx):  # the notebook's version
-    U, sigma, Vt = np.linalg.svd(J, full_matrices=False)
-    return Vt.T @ ((U.T @ dx) / sigma)
-
-
-def notebook_dls_step(J, dx, lam):
-    JJt_damped = J @ J.T + lam**2 * np.eye(J.shape[0])
-    return J.T @ np.linalg.solve(JJt_damped, dx)
+notebook_pinv_step, notebook_dls_step = reader_functions("07_singularities", ("my_pinv_step", "my_dls_step"),
+                                                         {"np": np})
 
 
 def test_the_cases_are_many_near_singular_and_of_modest_size():

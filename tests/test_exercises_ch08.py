@@ -9,40 +9,17 @@ from armbook.exercises.ch08_inverse_kinematics import (
     EXERCISE_8_1, _arm6, check_exercise_8_1, check_exercise_8_2, check_exercise_8_3, compare_arm_angles,
     compare_ik_loop, compare_wrist_centre, exercise_8_2_solutions, exercise_8_3_setup, exercise_8_3_truth)
 from armbook.ik_choice import select_solution
+from reader_cells import reader_functions
 
 MODEL, CHAIN, SOLVER, ANALYTIC = _arm6()
 LOWER, UPPER, WRAPS = SOLVER.lower, SOLVER.upper, SOLVER.wraps
 
 
-def notebook_ik(arm, p_target, q0, alpha=0.5, lam=0.02, tol=1e-4, max_iter=200, max_step=0.5, damping=True,
-                hold=True, wrap=True):
-    """The chapter's loop (with switches that plant the typical bugs)."""
-    def dls(J, e):
-        return J.T @ np.linalg.solve(J @ J.T + (lam**2 if damping else 0.0) * np.eye(len(e)), e)
-    q = np.array(q0, dtype=float)
-    for k in range(max_iter + 1):
-        arm.update(q)
-        error = p_target - arm.site_position()
-        if np.linalg.norm(error) < tol:
-            return q, True, k
-        if k == max_iter:
-            return q, False, k
-        J_pos = arm.site_jacobian()[0]
-        dq = dls(J_pos, error)
-        for _ in range(2 if hold else 0):
-            held = ~WRAPS & (((q <= LOWER) & (dq < 0)) | ((q >= UPPER) & (dq > 0)))
-            if not held.any():
-                break
-            J_pos[:, held] = 0.0
-            dq = dls(J_pos, error)
-            dq[held] = 0.0
-        dq = alpha * dq
-        dq *= min(1.0, max_step / np.abs(dq).max())
-        q = q + dq
-        if wrap:
-            q[WRAPS & (q > UPPER)] -= 2 * np.pi
-            q[WRAPS & (q < LOWER)] += 2 * np.pi
-        q = np.clip(q, LOWER, UPPER)
+NAMESPACE = {"np": np, "lower": LOWER, "upper": UPPER, "wraps": WRAPS}
+(notebook_ik,) = reader_functions("08_inverse_kinematics", ("my_ik",), NAMESPACE)
+#: The notebook's loop without its limit block: joints pressed against a limit keep their share.
+(loop_without_holding,) = reader_functions("08_inverse_kinematics", ("my_ik",), NAMESPACE,
+                                           (("for _ in range(2):", "for _ in range(0):"),))
 
 
 def library_ik(arm, p_target, q0):
@@ -59,7 +36,7 @@ def test_compare_ik_loop_accepts_the_library_and_the_notebook_loop(mine):
 
 
 def test_compare_ik_loop_names_the_case_where_a_loop_without_limit_holding_differs():
-    feedback = compare_ik_loop(lambda arm, p, q0: notebook_ik(arm, p, q0, hold=False), n=30)
+    feedback = compare_ik_loop(loop_without_holding, n=30)
     text = str(feedback)
     assert not feedback.all_correct
     assert "WRONG: for the target" in text and "from q0 =" in text and "iteration counts differ" in text

@@ -15,6 +15,7 @@ from armbook.exercises.ch09_redundancy import (
     self_motion_direction,
 )
 from armbook.redundancy import nullspace_projector, projected_bias_step
+from reader_cells import reader_functions
 
 
 def text(feedback) -> str:
@@ -129,15 +130,7 @@ def test_9_3_malformed():
 # --- write it yourself: N = I - J⁺J and the projected bias step -------------------------------------
 
 
-def notebook_projector(J):
-    J_pinv = np.linalg.pinv(J)
-    return np.eye(J.shape[1]) - J_pinv @ J
-
-
-def notebook_step(J, e, q, lower, upper, k=0.05, lam=0.02):
-    dq_dls = J.T @ np.linalg.solve(J @ J.T + lam**2 * np.eye(J.shape[0]), e)
-    b = k * (0.5 * (lower + upper) - q)
-    return dq_dls + notebook_projector(J) @ b
+notebook_projector, notebook_step = reader_functions("09_redundancy", ("my_projector", "my_step"), {"np": np})
 
 
 def test_compare_accepts_the_library_and_the_notebook_versions():

@@ -134,6 +134,16 @@ def test_external_resources_finds_network_loads():
     assert external_resources(page) == ["https://cdn.example/x.js", "//cdn.example/a.png"]
 
 
+def test_a_new_build_replaces_an_earlier_one(tmp_path):
+    """A page left from an earlier build (a chapter since removed) does not survive the next build."""
+    one = [p for p in book_notebooks() if p.name.startswith("04_")]
+    out = tmp_path / "html"
+    build_book(out, one)
+    (out / "99_removed.html").write_text("an old page")
+    build_book(out, one)
+    assert (out / "04_workspace.html").is_file() and not (out / "99_removed.html").exists()
+
+
 def test_export_writes_into_the_current_checkout_and_says_where(tmp_path, monkeypatch, capsys):
     """Run from another checkout (here: a folder with one notebook), the book goes to *its* build/html."""
     from armbook.export import main

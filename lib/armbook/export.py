@@ -110,20 +110,18 @@ def heading_anchor(jupyterlab_anchor: str) -> str:
     return "-".join(words).lower()
 
 
-def rewrite_links(markdown: str, to_pages: bool = False) -> str:
+def rewrite_links(markdown: str) -> str:
     """Markdown links for the book: the front page's new name, and MyST's heading anchors.
 
     ``(00_index.ipynb)`` becomes ``(index.ipynb)``; ``(10_troubleshooting.ipynb#Row-1:-...)`` and
     ``(#Row-1:-...)`` get the anchor :func:`heading_anchor` computes. Web links stay as they are.
-    With ``to_pages`` (for Markdown that a cell *printed*, which MyST-NB does not resolve), links
-    to notebooks point at their pages directly: ``(08_inverse_kinematics.html)``.
+    The same holds for Markdown that a cell printed (chapter 11's tables), which MyST-NB reads as
+    MyST too (``nb_render_markdown_format``).
     """
     def fix(match: re.Match) -> str:
         target, anchor = match.group(1), match.group(2)
         if target == f"{FRONT_PAGE}.ipynb":
             target = "index.ipynb"
-        if to_pages and target.endswith(".ipynb"):
-            target = page_name(target)
         return f"]({target}{'#' + heading_anchor(anchor) if anchor is not None else ''})"
 
     return re.sub(r"\]\((?!https?:|mailto:)([^()\s#]*?(?:\.ipynb)?)(?:#([^()\s]+))?\)", fix, markdown)
@@ -146,7 +144,7 @@ def prepare_sources(notebooks: list[Path], src: Path) -> list[str]:
                 cell.source = rewrite_links(cell.source)
             for out in cell.get("outputs", []):
                 if "text/markdown" in out.get("data", {}):
-                    out["data"]["text/markdown"] = rewrite_links(out["data"]["text/markdown"], to_pages=True)
+                    out["data"]["text/markdown"] = rewrite_links(out["data"]["text/markdown"])
         if path.stem == FRONT_PAGE:
             front = nb
         else:
@@ -182,6 +180,7 @@ def sphinx_config() -> dict:
         "exclude_patterns": ["**.ipynb_checkpoints"],
         "nb_execution_mode": "off",
         "nb_output_stderr": "remove",
+        "nb_render_markdown_format": "myst",  # Markdown that a cell prints (tables, links) is read as MyST, not bare CommonMark
         "myst_enable_extensions": ["dollarmath", "amsmath"],
         "myst_heading_anchors": 3,
         "html_theme": "sphinx_book_theme",
@@ -199,6 +198,9 @@ def sphinx_config() -> dict:
 
 def build_book(out_dir: Path, notebooks: list[Path] | None = None, quiet: bool = True) -> list[Path]:
     """Build ``notebooks`` (default: the whole book) into ``out_dir``; return the chapter pages.
+
+    An earlier build in ``out_dir`` (Sphinx's ``.buildinfo`` is there) is replaced as a whole, so
+    that no page of a removed chapter stays behind; any other folder is only added to.
 
     Raises RuntimeError listing the warnings when Sphinx warns (a broken link, a missing anchor).
     """
@@ -225,7 +227,8 @@ def build_book(out_dir: Path, notebooks: list[Path] | None = None, quiet: bool =
         problems = [line for line in warnings.getvalue().splitlines() if "WARNING" in line or "ERROR" in line]
         if problems:
             raise RuntimeError("the book has problems:\n" + "\n".join(problems))
-        out_dir.mkdir(parents=True, exist_ok=True)
+        if (out_dir / ".buildinfo").is_file():  # an earlier build of the book: replace it, leave nothing stale
+            shutil.rmtree(out_dir)
         shutil.copytree(html, out_dir, dirs_exist_ok=True)
     return [out_dir / "index.html"] + [out_dir / f"{c}.html" for c in chapters]
 

@@ -93,4 +93,6 @@ def learning_map_table(outlines: list[ChapterOutline]) -> str:
         dives = "; ".join(o.deep_dives) or "none"
         rows.append(f"| [{o.title}]({o.notebook}) | ~{o.reading_minutes} min ({o.core_words} words) | "
                     f"{practice}{minutes} | {dives} |")
+    rows.append(f"\nTimes at {WORDS_PER_MINUTE} words a minute of core prose and {MINUTES_PER_EXERCISE} minutes "
+                "per exercise or write-it-yourself cell.")
     return "\n".join(rows)

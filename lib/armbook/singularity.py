@@ -332,8 +332,8 @@ def adaptive_dls_step(J, dx, threshold: float, lam_max: float) -> np.ndarray:
     J = finite_matrix("J", J)
     dx = finite_vector("dx", dx, J.shape[0], f"J's {J.shape[0]} rows")
     threshold, lam_max = _threshold(threshold), _damping_cap(lam_max)
-    lam = adaptive_damping(float(np.linalg.svd(J, compute_uv=False)[-1]), threshold, lam_max)
-    return np.linalg.pinv(J, rcond=PINV_RCOND) @ dx if lam == 0.0 else _dls_step(J, dx, lam)
+    lam = adaptive_damping(float(singular_values(J)[-1]), threshold, lam_max)
+    return pinv_step(J, dx) if lam == 0.0 else _dls_step(J, dx, lam)
 
 
 def switched_step(J, dx, threshold: float, lam: float) -> np.ndarray:
@@ -345,6 +345,4 @@ def switched_step(J, dx, threshold: float, lam: float) -> np.ndarray:
     J = finite_matrix("J", J)
     dx = finite_vector("dx", dx, J.shape[0], f"J's {J.shape[0]} rows")
     threshold, lam = _threshold(threshold), _damping(lam)
-    if np.linalg.svd(J, compute_uv=False)[-1] >= threshold:
-        return np.linalg.pinv(J, rcond=PINV_RCOND) @ dx
-    return _dls_step(J, dx, lam)
+    return pinv_step(J, dx) if singular_values(J)[-1] >= threshold else _dls_step(J, dx, lam)

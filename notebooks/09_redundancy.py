@@ -621,7 +621,7 @@ for label, model, task, p_target in [("planar 3-link", planar, planar_task, np.a
     ik = IKSolver(model, task.site)
     starts = np.random.default_rng(1).uniform(task.lower, task.upper, size=(8, task.n))
     answers = [r.q for r in (ik.solve(p_target, q0=q0) for q0 in starts) if r.success]
-    settled_answers = [task.settle(q, steps=300) for q in answers]
+    settled_answers = [task.settle(q, steps=1000) for q in answers]  # 1,000 steps: settled to 1e-3 deg
     distinct = lambda qs: sorted({tuple(np.round(np.degrees(q), 0) + 0.0) for q in qs})  # noqa: E731  (+ 0.0: no -0)
     print(f"{label:<14} {len(answers)} of 8 starts reach the target: {len(distinct(answers))} different answers; "
           f"after settling with the centring bias: {len(distinct(settled_answers))}")

@@ -80,6 +80,11 @@ def calls() -> list[Call]:
     grid = workspace6.density_grid(P, ("x", "z"), 10, ((-1, 1), (-1, 1)))
     occ = workspace6.occupancy(P, 0.05)
     f3 = lambda q: chain3.fk_batch(np.atleast_2d(q), check_limits=False)[0]  # noqa: E731
+    from armbook import grasp, motion_plan, physics, trajectory
+    home_arm = ArmState.load("arm6", keyframe="home")
+    planner = motion_plan.PickPlacePlanner(home_arm)
+    block_task = grasp.BlockTask((-0.35, 0.1), 0.3, (-0.1, -0.38))
+    pick_plan = planner.plan(block_task)
     lam = {"lam": ("λ", "damping")}
     registry = [
         # so3
@@ -281,6 +286,36 @@ def calls() -> list[Call]:
              {"site": "end_effector", "q0": np.zeros(6), "iterations": 5}),
         Call("troubleshooting.distinct_configurations", troubleshooting.distinct_configurations, (np.array([q6, q6]),),
              ("Q",), {"tol": 1e-3}),
+        # trajectory (the capstone's timing and paths)
+        Call("trajectory.minimum_jerk", trajectory.minimum_jerk, (0.3,), ("tau",)),
+        Call("trajectory.sample_times", trajectory.sample_times, (2.0, 10), ("duration", "n")),
+        Call("trajectory.joint_line", trajectory.joint_line, (q6, q6 + 0.1, [0.0, 0.5, 1.0]), ("q_a", "q_b", "s")),
+        Call("trajectory.slerp", trajectory.slerp, (R, np.eye(3), 0.5), ("R_a", "R_b", "s")),
+        Call("trajectory.pose_line", trajectory.pose_line, (T, np.eye(4), [0.0, 0.5, 1.0]), ("T_a", "T_b", "s")),
+        # grasp
+        Call("grasp.top_down_rotation", grasp.top_down_rotation, (0.3,), ("yaw",)),
+        Call("grasp.grasp_yaws", grasp.grasp_yaws, (0.3,), ("block_yaw",)),
+        Call("grasp.BlockTask", grasp.BlockTask, ((-0.35, 0.1), 0.3, (-0.1, -0.38)), ("block_xy", "block_yaw", "place_xy"),
+             {"place_yaw": 0.2, "place_height": 0.0}),
+        Call("grasp.key_poses", grasp.key_poses, (block_task, 0.3, 0.2), ("task", "grasp_yaw", "place_yaw"),
+             {"approach": 0.08, "lift": 0.12}),
+        # motion_plan
+        Call("motion_plan.PickPlacePlanner", motion_plan.PickPlacePlanner, (home_arm,), ("arm",)),
+        Call("motion_plan.PickPlacePlanner.plan", planner.plan, (block_task,), ("task",), {"q_start": home_arm.q},
+             accepts={"q_start": ("None",)}),  # None: the planner's arm's q
+        Call("motion_plan.path_profile", motion_plan.path_profile, (planner, pick_plan), ("planner", "plan")),
+        # physics
+        Call("physics.apply_grasp_settings", physics.apply_grasp_settings, (models.load_model("arm6"),), ("model",)),
+        Call("physics.Simulation", physics.Simulation, (models.load_model("arm6"),), ("model",), {"grasp_settings": True},
+             accepts={"grasp_settings": ("True",)}),  # a flag: True is a valid value
+        Call("physics.hold_interval", physics.hold_interval, (pick_plan,), ("plan",)),
+        # Simulation.run: every bad value is refused before the first mj_step, so each call stays quick
+        Call("physics.Simulation.run", physics.Simulation(models.load_model("arm6")).run, (pick_plan,), ("plan",),
+             {"q_start": home_arm.q}, accepts={"q_start": ("None",)}),  # None: the plan's first q
+        # arm: the free joint and whole-qpos writes of the capstone
+        Call("arm.ArmState.set_free_joint", state.set_free_joint, ("block_free", [-0.3, 0.1, 0.02], [1.0, 0.0, 0.0, 0.0]),
+             ("name", "p_world", "quat")),
+        Call("arm.ArmState.load_qpos", state.load_qpos, (arm6.qpos0.copy(),), ("qpos",)),
     ]
     return [c for c in registry if c.function is not None]
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from armbook._checks import finite_vector
 from armbook.errors import InputValueError
 from armbook.frames import Pose, make_transform
 from armbook.jacobian import jac_site_columns
@@ -114,6 +115,34 @@ class ArmState:
         key = name_to_id(self.model, "keyframe", name)
         mujoco.mj_resetDataKeyframe(self.model, self.data, key)
         self.update(self.q)
+
+    def set_free_joint(self, name: str, p_world, quat) -> None:
+        """Put the body of free joint ``name`` (the block) at ``p_world`` (m) with orientation ``quat``
+        (unit, w x y z), zero its velocity, and recompute the poses."""
+        joint = name_to_id(self.model, "joint", name)
+        if self.model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_FREE:
+            raise InputValueError(f"joint {name!r} is not a free joint")
+        p_world = finite_vector("p_world", p_world, 3)
+        quat = finite_vector("quat", quat, 4)
+        if np.abs(quat).max() > 2.0 or abs(float(np.sqrt(quat @ quat)) - 1.0) > 1e-9:
+            raise InputValueError(f"quat must be a unit quaternion (w, x, y, z), got {quat}")
+        adr, dof = self.model.jnt_qposadr[joint], self.model.jnt_dofadr[joint]
+        self.data.qpos[adr:adr + 7] = np.concatenate([p_world, quat])
+        self.data.qvel[dof:dof + 6] = 0.0
+        self.recompute()
+
+    def recompute(self) -> None:
+        """Poses and Jacobians for ``data.qpos`` as it is now (after ``mj_step``, whose poses are
+        those from the start of the step)."""
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_comPos(self.model, self.data)
+
+    def load_qpos(self, qpos) -> None:
+        """Write a whole recorded qpos (every joint of the model: arm, fingers, block) and recompute
+        the poses, e.g. to show one frame of a simulation again."""
+        qpos = finite_vector("qpos", qpos, self.model.nq, "the model's qpos entries")
+        self.data.qpos[:] = qpos
+        self.recompute()
 
     # --- what MuJoCo computed (valid after update) ---------------------------------------------
 

@@ -52,7 +52,10 @@
 #                                     6 Jacobian --> 7 Singularities --> 8 Inverse kinematics --> 9 Redundancy
 #                                                                                  |
 #                                                                                  v
-#                                                                      10 Troubleshooting --> 11 Concept map
+#                                                                      10 Troubleshooting --> 11 Pick and place
+#                                                                                                     |
+#                                                                                                     v
+#                                                                                              12 Concept map
 # ```
 #
 # In a hurry, the shortest path to a working IK solver is 1, 2, 3, 6, 7, 8 and then 10; chapters
@@ -73,7 +76,8 @@
 # | 8 | [Inverse kinematics](08_inverse_kinematics.ipynb) | the iterative DLS solver, honest failures, the analytic solver with all 8 solutions, choosing among them | write the IK loop (about 15 lines) and run it |
 # | 9 | [Redundancy and the null space](09_redundancy.ipynb) | spare degrees of freedom, the null-space projector, a joint-centring bias done right, self-motion | write N = I − J⁺J and check that the tip does not move |
 # | 10 | [Troubleshooting gallery](10_troubleshooting.ipynb) | the common IK failures, each reproduced and then fixed | diagnose a failing run from its numbers |
-# | 11 | [Concept map and glossary](11_concept_map.ipynb) | every concept with its chapter and its `armbook` function; English and Chinese terms; further reading | look up a term you met |
+# | 11 | [Pick and place](11_pick_and_place.ipynb) | every idea at work on one task: key poses, one IK answer per pose, straight lines and joint moves, then the task run on physics with servos, contacts and friction | move the block and watch the arm re-plan |
+# | 12 | [Concept map and glossary](12_concept_map.ipynb) | every concept with its chapter and its `armbook` function; English and Chinese terms; further reading | look up a term you met |
 #
 # ## Time and practice, chapter by chapter
 #

@@ -14,7 +14,7 @@
 # ---
 
 # %% [markdown]
-# # 11 · Concept map and glossary
+# # 12 · Concept map and glossary
 #
 # **Learning goals.** After this chapter you can
 #
@@ -102,7 +102,8 @@ print(f"redundancy:  joint directions to spare for a position task: {degree_of_r
 #   direction the arm is at a **singularity** (chapter 7).
 # * **Inverse kinematics** runs forward kinematics backwards: with a closed form where the arm's
 #   shape allows one, otherwise by Jacobian steps, damped near singularities (chapter 8), and
-#   debugged with the gallery of chapter 10.
+#   debugged with the gallery of chapter 10. Chapter 11 puts them all to work on one task, a
+#   pick and place run on MuJoCo's physics.
 # * When the arm has more joints than the task needs, IK has a family of answers: that is
 #   **redundancy**, and the spare joint motions form the Jacobian's null space (chapter 9).
 #

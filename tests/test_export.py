@@ -115,7 +115,7 @@ def test_every_link_between_pages_and_every_anchor_resolves(exported):
                 anchors += 1
                 assert anchor in pages[target].ids, f"{name}: link {href!r} points at no heading of {target}"
     assert anchors > 20
-    assert 'href="08_inverse_kinematics.html"' in (exported / "11_concept_map.html").read_text(), \
+    assert 'href="08_inverse_kinematics.html"' in (exported / "12_concept_map.html").read_text(), \
         "the glossary's chapter links (a Markdown output) lead to the pages"
 
 

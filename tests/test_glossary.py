@@ -153,7 +153,7 @@ def test_spellings_split_abbreviations_and_alternatives():
 
 
 def test_the_chapter_notebook_runs_the_check_and_shows_both_tables():
-    nb = nbformat.read(NOTEBOOKS_DIR / "11_concept_map.ipynb", as_version=4)
+    nb = nbformat.read(NOTEBOOKS_DIR / "12_concept_map.ipynb", as_version=4)
     outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
     printed = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")
     assert f"all {len(ALL)} links and functions verified" in printed

@@ -16,7 +16,7 @@ from armbook.export import book_notebooks
 from armbook.outline import DEEP_DIVE, EXERCISE, WORDS_PER_MINUTE, WRITE_IT, book_outline
 
 TESTS = Path(__file__).resolve().parent
-CHAPTERS = [p for p in book_notebooks() if re.match(r"(0[1-9]|10)_", p.name)]
+CHAPTERS = [p for p in book_notebooks() if re.match(r"(0[1-9]|1[01])_", p.name)]
 #: The write-it-yourself cells the workbook issue asks for: chapter -> how many at least.
 WRITE_IT_YOURSELF = {"03": 1, "06": 1, "07": 1, "08": 2, "09": 1}
 #: The source chapter's four exercises, in the chapters that hold them.

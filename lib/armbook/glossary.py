@@ -190,6 +190,16 @@ GLOSSARY: tuple[Entry, ...] = (
        "10_troubleshooting.ipynb", "armbook.troubleshooting.naive_ik", aliases=("step size",)),
     _e("Warm start", "热启动", "Starting IK from the arm's current configuration, so it lands on the nearby solution.",
        "10_troubleshooting.ipynb", "armbook.ik.solve_ik"),
+    _e("Pick and place", "抓取与放置", "Grasp an object, carry it and put it down at a target: the key poses, the path, the run.",
+       "11_pick_and_place.ipynb", "armbook.motion_plan.PickPlacePlanner"),
+    _e("Key pose", "关键位姿", "A tool pose the task must pass through (pre-grasp, grasp, lift, carry, pre-place, place, retreat).",
+       "11_pick_and_place.ipynb", "armbook.grasp.key_poses", aliases=("key poses",)),
+    _e("Slerp", "球面线性插值", "Rotation turned about one fixed axis at a steady rate: R(s) = R_a exp(s log(R_aᵀ R_b)).",
+       "11_pick_and_place.ipynb", "armbook.trajectory.slerp"),
+    _e("Minimum-jerk profile", "最小加加速度轨迹", "Timing s(τ) = 10τ³ - 15τ⁴ + 6τ⁵: starts and stops at rest, with zero acceleration.",
+       "11_pick_and_place.ipynb", "armbook.trajectory.minimum_jerk", aliases=("minimum-jerk", "minimum jerk")),
+    _e("Position servo", "位置伺服", "An actuator that pushes its joint towards a commanded value, like a spring of stiffness kp.",
+       "11_pick_and_place.ipynb", "armbook.physics.Simulation"),
 )
 
 

@@ -58,6 +58,11 @@ class ArmState:
         self.qpos_adr = np.array([j.qpos_adr for j in self.joints])
         self.dof_adr = np.array([j.dof_adr for j in self.joints])
         self.joint_ids = np.array([name_to_id(model, "joint", j.name) for j in self.joints])
+        #: Where the chain's values sit in qpos: a slice when the addresses are consecutive (a faster write).
+        self._qpos_index = (slice(int(self.qpos_adr[0]), int(self.qpos_adr[-1]) + 1)
+                            if np.all(np.diff(self.qpos_adr) == 1) else self.qpos_adr)
+        #: A solver's scratch, kept across solves: mj_jacSite writes [J_pos; J_rot] of every dof here.
+        self.jac_all = np.zeros((6, model.nv))
 
     @classmethod
     def load(cls, model_name: str, site: str = TOOL_SITE, joints: list[str] | None = None,
@@ -100,7 +105,7 @@ class ArmState:
 
     def update_unchecked(self, q: np.ndarray) -> None:
         """:meth:`update` for a solver's inner loop, whose q is already a valid float array of length n."""
-        self.data.qpos[self.qpos_adr] = q
+        self.data.qpos[self._qpos_index] = q
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_comPos(self.model, self.data)
 
@@ -147,6 +152,15 @@ class ArmState:
         J = np.zeros((6, self.model.nv))
         mujoco.mj_jacSite(self.model, self.data, J[:3], J[3:], self._site(site))
         return J[:, self.dof_adr]
+
+    def jacobian_into(self, out: np.ndarray) -> np.ndarray:
+        """The chain's site Jacobian written into ``out`` without allocating, for a solver's inner loop:
+        (3, n) gives J_pos, (6, n) gives [J_pos; J_rot] (the values of :meth:`site_jacobian` /
+        :meth:`twist_jacobian`). mj_jacSite writes into :attr:`jac_all`, kept by this object."""
+        rows = self.jac_all if out.shape[0] == 6 else self.jac_all[:3]
+        mujoco.mj_jacSite(self.model, self.data, rows[:3], rows[3:] if out.shape[0] == 6 else None, self.site_id)
+        np.take(rows, self.dof_adr, axis=1, out=out)
+        return out
 
     def joint_anchors(self) -> np.ndarray:
         """World positions (n, 3) of the points the chain's joint axes pass through (m)."""

@@ -39,6 +39,7 @@ from armbook._checks import finite_vector, positive_number, whole_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError, JointRangeError
 from armbook.frames import check_transform
+from armbook.ik_fast import FastIteration
 from armbook.joints import check_q
 from armbook.models import check_model
 from armbook.singularity import _damping, dls_step_fast
@@ -140,6 +141,8 @@ class IKSolver:
         self.wraps = np.array([j.kind == "hinge" and j.limited and j.upper - j.lower >= 2 * math.pi for j in self.joints])
         self._can_hold = self.limited & ~self.wraps
         self._all_limited = bool(self.limited.all())
+        #: The fast path's scratch, kept across solves (see armbook.ik_fast).
+        self._fast = FastIteration(self)
 
     @property
     def reach(self) -> ReachBound:
@@ -152,8 +155,13 @@ class IKSolver:
     def solve(self, target, data: mujoco.MjData | None = None, *, q0=None, mode: str = "position",
               lam: float = 0.02, alpha: float = 0.5, tol: float = 1e-4, tol_rot: float = 1e-3,
               max_iter: int = 200, stall_iter: int = 25, max_step: float | None = 0.5,
-              step: Step | None = None) -> IKResult:
-        """Iterate from ``q0`` towards ``target`` (see :func:`solve_ik` for the arguments)."""
+              step: Step | None = None, fast: bool = True) -> IKResult:
+        """Iterate from ``q0`` towards ``target`` (see :func:`solve_ik` for the arguments).
+
+        Without a ``step`` hook this runs :class:`armbook.ik_fast.FastIteration`, which gives the
+        same iterates as the loop below with less overhead; ``fast=False`` runs the loop below,
+        the readable version (chapter 8's), which the tests compare with the fast one.
+        """
         p_target, R_target = self._target(target, mode)
         alpha, tol, tol_rot = (positive_number(n, v) for n, v in (("alpha", alpha), ("tol", tol), ("tol_rot", tol_rot)))
         lam = _damping(lam)
@@ -161,8 +169,14 @@ class IKSolver:
             raise InputValueError(f"alpha must lie in (0, 1] (a fraction of the linearised step), got {alpha}")
         max_iter, stall_iter = whole_number("max_iter", max_iter), whole_number("stall_iter", stall_iter)
         max_step = None if max_step is None else positive_number("max_step", max_step)
+        if not isinstance(fast, bool):
+            raise InputTypeError(f"fast must be True or False, got {fast!r}")
         arm = self.arm if data is None else self.arm.with_data(data)
         q = self._start(q0, arm, warm=data is not None)
+        if step is None and fast:
+            q, reason, k, err_pos, err_rot, history, history_rot = self._fast.run(
+                arm, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, stall_iter, max_step, 1 - STALL_PROGRESS)
+            return self._result(arm, q, reason, k, p_target, R_target, err_pos, err_rot, history, history_rot, mode)
         progress = _Progress(stall_iter)
         reason, k = "max_iter", 0
         for k in range(max_iter + 1):
@@ -183,13 +197,18 @@ class IKSolver:
             q = self._advance(q, _shorten(dq, max_step))                      # 3. advance, within the limits
         if reason != "converged":
             _, q, err_pos, err_rot = progress.best
+        return self._result(arm, q, reason, k, p_target, R_target, err_pos, err_rot, progress.history,
+                            progress.history_rot, mode)
+
+    def _result(self, arm, q, reason, k, p_target, R_target, err_pos, err_rot, history, history_rot, mode) -> IKResult:
+        """The IKResult of a finished iteration; the answer q is left in the arm's data, kinematics computed."""
         arm.update_unchecked(q)
         pose = R_target is not None
         return IKResult(
             q=q.copy(), success=reason == "converged", iterations=k, residual=err_pos, reason=reason,
             message=self._message(reason, k, p_target, q, err_pos, err_rot if pose else None),
-            history=np.array(progress.history), residual_rot=err_rot if pose else None,
-            history_rot=np.array(progress.history_rot) if pose else None, mode=mode, joints=arm.names)
+            history=np.array(history), residual_rot=err_rot if pose else None,
+            history_rot=np.array(history_rot) if pose else None, mode=mode, joints=arm.names)
 
     # --- the three parts of an iteration -------------------------------------------------------
 

@@ -54,8 +54,8 @@ class Call:
 
 def calls() -> list[Call]:
     """The registry: built fresh each time (some calls change their models)."""
-    from armbook import (anatomy, dh, fk, frames, ik, ik_analytic, ik_analytic_batch, ik_choice, jacobian, joints, models,
-                         planar,
+    from armbook import (anatomy, dh, fk, frames, ik, ik_analytic, ik_analytic_batch, ik_batch, ik_choice, jacobian,
+                         jacobian_batch, joints, models, planar,
                          redundancy, self_motion, singularity, so3, troubleshooting, workspace, workspace6)
     from armbook.arm import ArmState
     from armbook.base import MovableBase, root_body
@@ -208,6 +208,9 @@ def calls() -> list[Call]:
              accepts={"q0": ("None",)}),
         Call("ik.solve_ik", ik.solve_ik, (arm6, None, T[:3, 3]), ("model", "data", "target"),
              {"q0": np.zeros(6), "max_iter": 30}, accepts={"data": ("None",), "q0": ("None",)}),
+        Call("ik_batch.solve_batch", ik_batch.solve_batch, (chain, T[None, :3, 3]), ("chain", "targets"),
+             {"q0": np.zeros(6), "max_iter": 30}, accepts={"q0": ("None",)}),
+        Call("jacobian_batch.jacobian_batch", jacobian_batch.jacobian_batch, (chain, q6[None]), ("chain", "Q")),
         # analytic ik, joint space, choice
         Call("ik_analytic.SphericalWristIK", ik_analytic.SphericalWristIK, (arm6,), ("model",)),
         Call("ik_analytic.SphericalWristIK.solve", ik6.solve, (T,), ("T_world_tcp",)),

@@ -92,7 +92,7 @@ class FastIteration:
                     np.multiply(quat[1:], 2.0, out=e_rot)
                 else:
                     np.multiply(quat[1:], 2.0 * math.atan2(s, quat[0]) / s, out=e_rot)
-                err_rot = float(np.linalg.norm(e_rot))
+                err_rot = math.sqrt(e_rot @ e_rot)  # np.linalg.norm's own arithmetic, without its overhead
                 score = math.sqrt(e @ e)
                 history_rot.append(err_rot)
             else:

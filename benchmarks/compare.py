@@ -6,8 +6,10 @@
 On the same 6-axis model (models/arm6.xml, site end_effector, joints j1..j6) and the same
 seeded targets, in this one process:
 
-1. IK (benchmarks/ik_bench.py). armbook's iterative solver (position-only and full pose) and
-   its analytic solver against ikpy, dm_control and mink (adapters in benchmarks/peers.py).
+1. IK (benchmarks/ik_bench.py). armbook's iterative solver (position-only and full pose; with
+   the full step α = 1 and the joint-speed cap max_step, and with the library default α = 0.5),
+   its batched form (armbook.ik_batch, all targets in one call) and its analytic solver against
+   ikpy, dm_control and mink (adapters in benchmarks/peers.py).
    Every answer is judged here, not by the solver: MuJoCo's mj_kinematics recomputes the site
    pose from the returned q, and the answer counts as a success only if the position error is
    < 1e-4 m (and the orientation error < 1e-3 rad in pose mode) AND every joint is inside its
@@ -92,6 +94,8 @@ def main(argv: list[str] | None = None) -> int:
     reach, unreach = ik_bench.ik_benchmark(solvers, analytic, targets, judge, log)
     log("IK, batched analytic")
     batch = ik_bench.batched_analytic(analytic, targets.reachable, judge)
+    log("IK, batched iterative")
+    batch_iterative = ik_bench.batched_iterative(chain, targets.reachable, judge, np.zeros(chain.n))
 
     log("profiles")
     profiles = ik_bench.profiles(args.profile, chain, analytic, solvers, targets) if args.profile else []
@@ -106,7 +110,7 @@ def main(argv: list[str] | None = None) -> int:
     command = "benchmarks/compare.py " + " ".join(argv if argv is not None else sys.argv[1:])
     run = report.Run(command.strip(), date, time.perf_counter() - started, load_before, os.getloadavg(),
                      fk_demos_book.machine(), targets, reach, unreach, settings, profiles, fk_rows, args.moves,
-                     slider_rows, book_rows, book_what, batch)
+                     slider_rows, book_rows, book_what, batch, batch_iterative)
     text = report.render(run)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)

@@ -40,8 +40,14 @@ MAX_ITER = 200
 LIMIT_SLACK = 1e-9
 SEED_REACHABLE, SEED_UNREACHABLE = 2024, 7
 
+#: armbook's iterative solver twice: with the full step (α = 1) and the joint-speed cap max_step, the
+#: setting chapter 8's deep dive recommends and goal 1 is measured with, and with the library defaults.
+ARMBOOK_FULL, ARMBOOK_DEFAULT = "armbook iterative, α = 1", "armbook iterative, α = 0.5 (default)"
+ARMBOOK_ALPHA = {ARMBOOK_FULL: 1.0, ARMBOOK_DEFAULT: 0.5}
+
 IK_ROWS = [  # (solver, mode), in table order
-    ("armbook iterative", "position"), ("armbook iterative", "pose"), ("armbook analytic", "pose"),
+    (ARMBOOK_FULL, "position"), (ARMBOOK_FULL, "pose"), (ARMBOOK_DEFAULT, "position"), (ARMBOOK_DEFAULT, "pose"),
+    ("armbook analytic", "pose"),
     ("ikpy", "position"), ("ikpy", "pose"),
     ("dm_control", "position"), ("dm_control", "pose"),
     ("mink", "position"), ("mink", "pose"),
@@ -303,6 +309,51 @@ def batched_analytic(analytic: SphericalWristIK, targets: list[np.ndarray], judg
     return BatchOutcome(len(T), 1e6 * seconds / len(T), success)
 
 
+@dataclass
+class IterativeBatchOutcome:
+    """The batched iterative solver (``ik_batch.solve_batch``) on all targets of one mode in one call:
+    the median time per target over ``runs`` calls, and how many answers the judge confirms."""
+
+    mode: str
+    n: int
+    runs: int
+    us_per_target: float
+    success: int
+    claimed: int
+    false_success: int
+
+    @property
+    def rate(self) -> float:
+        return self.success / self.n if self.n else math.nan
+
+
+#: Timed calls of the batched iterative solver per mode (the median is reported).
+BATCH_RUNS = 3
+
+
+def batched_iterative(chain: KinematicChain, targets: list[np.ndarray], judge: Judge, q0: np.ndarray,
+                      runs: int = BATCH_RUNS) -> dict[str, IterativeBatchOutcome]:
+    """Time ``ik_batch.solve_batch`` on every target in one call per mode, with the settings of ARMBOOK_FULL
+    (after a warm-up on 10 targets; the median of ``runs`` calls), then judge every answer as a single solve's."""
+    from armbook.ik_batch import solve_batch
+
+    T = np.array(targets)
+    out = {}
+    for mode in ("position", "pose"):
+        goal = T[:, :3, 3] if mode == "position" else T
+        kwargs = dict(q0=q0, mode=mode, tol=TOL, tol_rot=TOL_ROT, max_iter=MAX_ITER, alpha=ARMBOOK_ALPHA[ARMBOOK_FULL])
+        solve_batch(chain, goal[:10], **kwargs)
+        seconds = []
+        for _ in range(runs):
+            started = time.perf_counter()
+            batch = solve_batch(chain, goal, **kwargs)
+            seconds.append(time.perf_counter() - started)
+        ok = [judge.reaches(q, T_k, mode) and judge.within_limits(q) for q, T_k in zip(batch.Q, T)]
+        out[mode] = IterativeBatchOutcome(mode, len(T), runs, 1e6 * float(np.median(seconds)) / len(T), sum(ok),
+                                          int(batch.success.sum()), int(sum(c and not o for c, o in zip(batch.success, ok))))
+    return out
+
+
 def judge_analytic(results: list, seconds: list[float], targets: list[np.ndarray], judge: Judge) -> Outcome:
     """Analytic solver (time per call of solve, which returns all solutions): success = at least
     one within-limit solution that MuJoCo's FK confirms; it claims success when it lists a
@@ -367,20 +418,22 @@ def build_solvers(model: mujoco.MjModel, chain: KinematicChain, q0: np.ndarray) 
     solve, settings = {}, {}
     iterative = IKSolver(model, SITE, ARM_JOINTS)
 
-    def armbook(mode: str):
+    def armbook(mode: str, alpha: float):
         def run(T: np.ndarray) -> peers.Answer:
             r = iterative.solve(T[:3, 3] if mode == "position" else T, q0=q0, mode=mode, tol=TOL, tol_rot=TOL_ROT,
-                                max_iter=MAX_ITER)
+                                max_iter=MAX_ITER, alpha=alpha)
             return peers.Answer(r.q, r.success, r.iterations)
         return run
 
-    for mode in ("position", "pose"):
-        solve[("armbook iterative", mode)] = armbook(mode)
-    others = _defaults(IKSolver.solve, {"data", "q0", "mode", "tol", "tol_rot", "max_iter"})
-    settings["armbook iterative"] = (
-        f"armbook {peers.version('armbook')}: `IKSolver(model, \"{SITE}\", j1..j6).solve(target, q0=q0, mode=..., "
-        f"tol={TOL:g}, tol_rot={TOL_ROT:g}, max_iter={MAX_ITER})`, built once; the other keyword arguments at "
-        f"their defaults ({others}).")
+    for name, alpha in ARMBOOK_ALPHA.items():
+        for mode in ("position", "pose"):
+            solve[(name, mode)] = armbook(mode, alpha)
+    others = _defaults(IKSolver.solve, {"data", "q0", "mode", "tol", "tol_rot", "max_iter", "alpha"})
+    for name, alpha in ARMBOOK_ALPHA.items():
+        settings[name] = (
+            f"{name}: armbook {peers.version('armbook')}, `IKSolver(model, \"{SITE}\", j1..j6).solve(target, q0=q0, "
+            f"mode=..., tol={TOL:g}, tol_rot={TOL_ROT:g}, max_iter={MAX_ITER}, alpha={alpha:g})`, built once (its fast "
+            f"path, `armbook.ik_fast`); the other keyword arguments at their defaults ({others}).")
     settings["armbook analytic"] = (
         f"armbook {peers.version('armbook')}: `SphericalWristIK(model, \"{SITE}\").solve(T)`, built once; the time is "
         "per call, which returns all solutions; success = at least one solution inside the limits that MuJoCo's "
@@ -468,7 +521,7 @@ def profiles(n: int, chain: KinematicChain, analytic: SphericalWristIK, solvers:
     """The armbook solvers and the one-pose FK, each on ``n`` calls under cProfile."""
     P = targets.reachable[:n]
     Q = chain.sample_q(len(P), np.random.default_rng(5))
-    pose = solvers[("armbook iterative", "pose")]
+    pose = solvers[(ARMBOOK_FULL, "pose")]
     return [profile("armbook analytic, `SphericalWristIK.solve`", lambda: [analytic.solve(T) for T in P], len(P)),
-            profile("armbook iterative, pose mode, `IKSolver.solve`", lambda: [pose(T) for T in P], len(P)),
+            profile(f"{ARMBOOK_FULL}, pose mode, `IKSolver.solve`", lambda: [pose(T) for T in P], len(P)),
             profile("armbook one-pose FK, `KinematicChain.fk(q)`", lambda: [chain.fk(q) for q in Q], len(Q))]

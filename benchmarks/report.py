@@ -12,13 +12,16 @@ import numpy as np
 
 import peers
 from fk_demos_book import NO_DEMO, FKRow, SliderRow
-from ik_bench import BLOCK, IK_ROWS, LIMIT_SLACK, MAX_ITER, SITE, TOL, TOL_ROT, BatchOutcome, Outcome, Profile, Targets
+from ik_bench import (ARMBOOK_DEFAULT, ARMBOOK_FULL, BLOCK, IK_ROWS, LIMIT_SLACK, MAX_ITER, SITE, TOL, TOL_ROT, BatchOutcome,
+                      IterativeBatchOutcome, Outcome, Profile, Targets)
 
 #: The peers every success goal compares against, and the ones the speed goal names.
 PEERS = tuple(peers.PEERS)
 SPEED_PEERS = ("dm_control", "mink")
 #: The analytic solver's goal: at least this many times faster than the fastest iterative peer.
 ANALYTIC_FACTOR = 100
+#: The batched iterative solver's goal: per target at least this many times faster than the fastest peer's single solve.
+BATCH_FACTOR = 10
 
 
 @dataclass
@@ -42,6 +45,7 @@ class Run:
     book_rows: list[tuple[str, float, str]]
     book_what: str
     batch: BatchOutcome | None = None
+    batch_iterative: dict[str, IterativeBatchOutcome] | None = None
 
 
 def fmt_pct(k: int, n: int) -> str:
@@ -101,24 +105,33 @@ def _speed(mine: Outcome, theirs: Outcome, peer: str) -> tuple[str, bool]:
 
 
 def goal_rows(reach: dict) -> list[tuple[str, str, bool | None]]:
-    """(goal, what was measured, met: True / False / None when a solver it needs did not run)."""
+    """(goal, what was measured, met: True / False / None when a solver it needs did not run).
+
+    Goal 1 is measured with ARMBOOK_FULL (α = 1 with max_step); each speed row also gives the
+    time at the library default (ARMBOOK_DEFAULT), for reference.
+    """
     rows = []
     for mode in ("position", "pose"):
-        mine = reach.get(("armbook iterative", mode))
+        mine = reach.get((ARMBOOK_FULL, mode))
+        default = reach.get((ARMBOOK_DEFAULT, mode))
         part = []
         for names, compare, goal in ((PEERS, _success, "success rate at least as high as {}'s"),
                                       (SPEED_PEERS, _speed, "faster per solve than {}")):
             for peer in names:
                 theirs = reach.get((peer, mode))
-                label = f"armbook iterative ({mode}): " + goal.format(peer)
+                label = f"{ARMBOOK_FULL} ({mode}): " + goal.format(peer)
                 if isinstance(mine, Outcome) and isinstance(theirs, Outcome):
-                    part.append((label, *compare(mine, theirs, peer)))
+                    measured, met = compare(mine, theirs, peer)
+                    if isinstance(default, Outcome):
+                        measured += (f" (at α = 0.5, the default: {100 * default.rate:.1f} %)" if compare is _success else
+                                     f" (at α = 0.5, the default: {default.ms()[0]:.3f} ms)")
+                    part.append((label, measured, met))
                 else:
                     part.append((label, _missing(armbook=mine, **{peer: theirs}), None))
         verdicts = [met for _, _, met in part]
         both = False if False in verdicts else (None if None in verdicts else True)
         rows += part
-        rows.append((f"**armbook iterative ({mode}): faster per solve than {' and '.join(SPEED_PEERS)} at a success "
+        rows.append((f"**{ARMBOOK_FULL} ({mode}): faster per solve than {' and '.join(SPEED_PEERS)} at a success "
                      "rate at least as high as every peer's**", f"all {len(part)} rows above", both))
 
     analytic = reach.get(("armbook analytic", "pose"))
@@ -137,6 +150,32 @@ def goal_rows(reach: dict) -> list[tuple[str, str, bool | None]]:
     return rows
 
 
+def batch_iterative_rows(run: Run) -> list[tuple[str, str, bool | None]]:
+    """Goal 2, per mode: the batched iterative solver's time per target against the fastest peer's single
+    solve (median), at a success rate (judged as the single solves) at least as high as every peer's."""
+    rows = []
+    for mode in ("position", "pose"):
+        goal = (f"batched iterative IK ({mode}): per target for N = 1,000 at least {BATCH_FACTOR}x faster than the "
+                "fastest peer's single solve, at a success rate at least as high as every peer's")
+        batch = (run.batch_iterative or {}).get(mode)
+        peers_run = {p: run.reach[(p, mode)] for p in PEERS if isinstance(run.reach.get((p, mode)), Outcome)}
+        if batch is None or not peers_run:
+            rows.append((goal, "not run" if batch is None else f"no peer ran in {mode} mode", None))
+            continue
+        fastest = min(peers_run, key=lambda p: peers_run[p].ms()[0])
+        f_us = 1e3 * peers_run[fastest].ms()[0]
+        ratio = f_us / batch.us_per_target
+        best_peer = max(peers_run, key=lambda p: peers_run[p].rate)
+        single = run.reach.get((ARMBOOK_FULL, mode))
+        same = f"; the single solve {100 * single.rate:.1f} %" if isinstance(single, Outcome) else ""
+        rows.append((goal, f"{batch.us_per_target:.1f} µs per target ({batch.n:,} targets in one call, median of "
+                           f"{batch.runs}; {fmt_pct(batch.success, batch.n)} solved, {batch.false_success} false "
+                           f"successes{same}; best peer {best_peer} {100 * peers_run[best_peer].rate:.1f} %) vs "
+                           f"{fastest} {f_us:.0f} µs: {ratio:.1f}x",
+                     ratio >= BATCH_FACTOR and batch.rate >= peers_run[best_peer].rate and batch.false_success == 0))
+    return rows
+
+
 #: Goal 4 (kernel side: the slider's observers, kinematics, render and encode) and goal 5.
 SLIDER_MS, BOOK_SECONDS = 15.0, 60.0
 
@@ -144,8 +183,7 @@ SLIDER_MS, BOOK_SECONDS = 15.0, 60.0
 def more_goal_rows(run: Run) -> list[tuple[str, str, bool | None]]:
     """Goals 2 to 5: batched iterative IK, batched analytic IK, slider updates, the book's execution time."""
     iterative = {p: run.reach[(p, "pose")] for p in PEERS if isinstance(run.reach.get((p, "pose")), Outcome)}
-    rows = [("batched iterative IK: per target for N = 1,000 at least 10x faster than the fastest peer's single solve",
-             "not built yet: armbook has no batched iterative solver", False)]
+    rows = batch_iterative_rows(run)
     goal = f"batched analytic IK: per pose at least {ANALYTIC_FACTOR}x faster than the fastest iterative peer"
     if run.batch is not None and iterative:
         fastest = min(iterative, key=lambda p: iterative[p].ms()[0])
@@ -251,11 +289,15 @@ def render(run: Run) -> str:
          "## Goals, measured", "",
          f"The goals: armbook's iterative IK faster per solve than {' and '.join(SPEED_PEERS)} at a success rate at "
          f"least as high as every peer's ({', '.join(PEERS)}), in each mode; the analytic solver at least "
-         f"{ANALYTIC_FACTOR}x faster than the fastest iterative peer; batched iterative IK 10x faster per target than "
-         f"the fastest peer's single solve; batched analytic IK {ANALYTIC_FACTOR}x faster per pose than the fastest "
+         f"{ANALYTIC_FACTOR}x faster than the fastest iterative peer; batched iterative IK {BATCH_FACTOR}x faster per "
+         f"target than the fastest peer's single solve; batched analytic IK {ANALYTIC_FACTOR}x faster per pose than the fastest "
          f"iterative peer; every slider update at most {SLIDER_MS:g} ms; the book in at most {BOOK_SECONDS:g} s. Each "
          "row compares numbers from the tables below (success: FK + limits; time: median ms per solve); \"met?\" is "
-         "computed from them, \"—\" where something it needs did not run.", "",
+         "computed from them, \"—\" where something it needs did not run. The iterative goal is measured with the "
+         f"full step α = 1 and the joint-speed cap max_step (`{ARMBOOK_FULL}`), the setting chapter 8's deep dive "
+         f"recommends; the library default α = 0.5 (`{ARMBOOK_DEFAULT}`) is given beside it and in the tables. The "
+         "batched iterative solver (`armbook.ik_batch.solve_batch`) gets all reachable targets in one call, with the "
+         f"settings of `{ARMBOOK_FULL}`; its answers are judged as the single solves' are.", "",
          *goals(run)[0], "",
          "## Inverse kinematics", "",
          f"One model, `models/arm6.xml` (site `{SITE}`, the six arm joints j1..j6; the gripper slides and the block "
@@ -276,7 +318,7 @@ def render(run: Run) -> str:
          "with an error.", "",
          *ik_table(run.unreach, False), "",
          "### Settings", "",
-         *[f"- {run.settings[s]}" for s in ("armbook iterative", "armbook analytic", *PEERS)], "",
+         *[f"- {run.settings[s]}" for s in (ARMBOOK_FULL, ARMBOOK_DEFAULT, "armbook analytic", *PEERS)], "",
          "## Where armbook's solve time goes (cProfile)", "",
          *profile_lines(run.profiles),
          "## Forward kinematics", "",

@@ -17,8 +17,9 @@ import sys
 import pytest
 
 PEERS = ("ikpy", "dm_control", "mink")
-IK_ROWS = [("armbook iterative", "position"), ("armbook iterative", "pose"), ("armbook analytic", "pose")] + [
-    (peer, mode) for peer in PEERS for mode in ("position", "pose")]
+FULL, DEFAULT = "armbook iterative, α = 1", "armbook iterative, α = 0.5 (default)"
+ARMBOOK_ROWS = [(FULL, "position"), (FULL, "pose"), (DEFAULT, "position"), (DEFAULT, "pose"), ("armbook analytic", "pose")]
+IK_ROWS = ARMBOOK_ROWS + [(peer, mode) for peer in PEERS for mode in ("position", "pose")]
 CHAPTERS = ["01 anatomy", "02 pose and frames", "03 forward kinematics", "04 workspace", "05 workspace (6-axis)",
             "06 Jacobian", "07 singularities", "08 inverse kinematics", "09 redundancy"]
 NUMBER = r"\d+(?:,\d{3})*(?:\.\d+)?"
@@ -86,7 +87,7 @@ def test_every_ik_row_is_there_in_both_tables(report):
 
 def test_armbook_rows_have_numbers_and_honest_flags(report):
     reachable, unreachable = ik_blocks(report)
-    for solver, mode in IK_ROWS[:3]:
+    for solver, mode in ARMBOOK_ROWS:
         cells = rows(reachable, solver, mode)[0]
         assert re.fullmatch(rf"{NUMBER} % \({NUMBER}/{NUMBER}\)", cells[2]), cells
         # armbook says "success" only when its own FK check passed: never refuted by MuJoCo's FK
@@ -125,20 +126,23 @@ def test_goals_are_measured_and_their_verdicts_follow_from_the_numbers(report):
     for mode in ("position", "pose"):
         part = []
         for peer in PEERS:
-            found = rows(goals, f"armbook iterative ({mode}): success rate at least as high as {peer}'s")
+            found = rows(goals, f"{FULL} ({mode}): success rate at least as high as {peer}'s")
             assert len(found) == 1, (mode, peer, goals)
             part.append(found[0])
-            rates = re.fullmatch(r"(\d+\.\d) % vs (\d+\.\d) %", found[0][1])
+            rates = re.fullmatch(r"(\d+\.\d) % vs (\d+\.\d) % \(at α = 0\.5, the default: \d+\.\d %\)", found[0][1])
+            assert rates, found[0]
             if rates:  # same number of targets for both, so equal rounded rates are equal rates
                 assert verdict_of[found[0][2]] == (float(rates[1]) >= float(rates[2])), found[0]
         for peer in ("dm_control", "mink"):
-            found = rows(goals, f"armbook iterative ({mode}): faster per solve than {peer}")
+            found = rows(goals, f"{FULL} ({mode}): faster per solve than {peer}")
             assert len(found) == 1, (mode, peer, goals)
             part.append(found[0])
-            ms = re.match(r"median (\d+\.\d+) ms vs (\d+\.\d+) ms", found[0][1])
+            ms = re.match(r"median (\d+\.\d+) ms vs (\d+\.\d+) ms: .* \(at α = 0\.5, the default: \d+\.\d+ ms\)$",
+                          found[0][1])
+            assert ms, found[0]
             if ms and ms[1] != ms[2]:
                 assert verdict_of[found[0][2]] == (float(ms[1]) < float(ms[2])), found[0]
-        both = rows(goals, f"**armbook iterative ({mode}): faster per solve than dm_control and mink at a success "
+        both = rows(goals, f"**{FULL} ({mode}): faster per solve than dm_control and mink at a success "
                            "rate at least as high as every peer's**")
         assert len(both) == 1, goals
         parts = [verdict_of[cells[2]] for cells in part]
@@ -162,10 +166,20 @@ def test_goals_are_measured_and_their_verdicts_follow_from_the_numbers(report):
     assert counts and verdict_of[sliders[0][2]] == (counts[1] == counts[2]), sliders
     book = rows(goals, "the whole book executes in at most 60 s")
     assert len(book) == 1 and (verdict_of[book[0][2]] is None) == ("every notebook" not in book[0][1]), book
-    assert rows(goals, "batched iterative IK: per target for N = 1,000 at least 10x faster than the fastest peer's "
-                       "single solve")[0][2] == "**no**"  # not built yet
+    for mode in ("position", "pose"):
+        found = rows(goals, f"batched iterative IK ({mode}): per target for N = 1,000 at least 10x faster than the "
+                            "fastest peer's single solve, at a success rate at least as high as every peer's")
+        assert len(found) == 1, goals
+        m = re.fullmatch(r"(\d+\.\d) µs per target \((\d+) targets in one call, median of \d+; (\d+\.\d) % \(.+\) solved, "
+                         r"(\d+) false successes; the single solve (\d+\.\d) %; best peer \S+ (\d+\.\d) %\) vs \S+ \d+ µs: "
+                         r"(\d+\.\d)x", found[0][1])
+        assert m, found[0]
+        assert m[4] == "0", found[0]  # the batch says "success" only where its own FK check passed
+        if float(m[7]) != 10.0 and float(m[3]) != float(m[6]):
+            expected = float(m[7]) >= 10 and float(m[3]) >= float(m[6])
+            assert verdict_of[found[0][2]] == expected, found[0]
     verdicts = re.findall(r"\| (yes|\*\*no\*\*|—) \|$", goals, flags=re.M)
-    assert len(verdicts) == 17, goals
+    assert len(verdicts) == 18, goals
 
 
 def test_the_report_measures_and_does_not_narrate(report):

@@ -23,6 +23,11 @@ For any arm, with no closed form needed:
 λ keeps the step finite near a singularity, at the price of slower convergence there: along
 a direction in which J stretches by σ, DLS moves σ / (σ² + λ²) per unit error instead of the
 pseudo-inverse's 1/σ, the same far from a singularity (σ ≫ λ) and never more than 1/(2λ).
+
+The loop in :meth:`IKSolver.solve` is the readable version (``fast=False``); without a ``step=``
+hook the solver runs :class:`armbook.ik_fast.FastIteration`, the same iteration with its
+scratch data kept across solves, which the tests check gives the same iterates to the last bit.
+Many targets at once: :func:`armbook.ik_batch.solve_batch`.
 """
 
 from __future__ import annotations

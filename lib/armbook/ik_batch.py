@@ -139,7 +139,7 @@ def _cholesky_solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 #: Below this many targets one LAPACK call for the stack is cheaper than the written-out Cholesky.
-SMALL_BATCH = 24
+SMALL_BATCH = 128
 
 
 def _dls(J: np.ndarray, e: np.ndarray, lam2: float) -> np.ndarray:

@@ -84,7 +84,7 @@ class ChainPlan:
         """(p (3, N), R (3, 3, N) or None, J (6 or 3, n, N)) for the columns of Q (n, N).
 
         R is kept as its three columns, each (3, N): a turn about a coordinate axis makes two new
-        columns from two old ones, and nothing is written in place (W and A keep references).
+        columns from two old ones.
         """
         N = Q.shape[1]
         theta = Q - self.q_ref if self.any_ref else Q
@@ -94,7 +94,7 @@ class ChainPlan:
         for c in range(3):
             cols[c][c] = 1.0
         p = np.zeros((3, N))
-        W, A = [], []  # world axes and axis points, one (3, N) array per joint
+        W, A = np.empty((self.n, 3, N)), np.empty((self.n, 3, N))  # world axes and axis points
         k = 0
         for offset, R_const, joint in self.steps:
             for c, v in offset:
@@ -105,17 +105,17 @@ class ChainPlan:
                 continue
             kind, principal, axis, anchor, _ = joint
             if principal is not None:
-                W.append(cols[principal[0]] if principal[1] > 0 else -cols[principal[0]])
+                W[k] = cols[principal[0]] if principal[1] > 0 else -cols[principal[0]]
             else:
-                W.append(np.einsum("can,c->an", np.stack(cols), axis))
+                W[k] = np.einsum("can,c->an", np.stack(cols), axis)
             if kind == "slide":
                 p = p + W[k] * Q[k]
-                A.append(p)
+                A[k] = p
                 k += 1
                 continue
             if anchor is not None:
                 p = p + np.einsum("can,c->an", np.stack(cols), anchor)
-            A.append(p)
+            A[k] = p
             if principal is not None:  # about ±X, ±Y or ±Z: only two columns change
                 i, j = _CYCLIC[principal[0]]
                 c_k, s_k = C3[k], S3[k]
@@ -127,7 +127,7 @@ class ChainPlan:
             k += 1
         for c, v in self.site_offset:
             p = p + cols[c] * v
-        W, L = np.stack(W), p[None] - np.stack(A)                     # (n, 3, N): axes, and from each axis to the site
+        L = np.subtract(p[None], A, out=A)                            # (n, 3, N): from each joint's axis to the site
         J = np.empty((6 if rotation else 3, self.n, N))
         J[0] = W[:, 1] * L[:, 2] - W[:, 2] * L[:, 1]
         J[1] = W[:, 2] * L[:, 0] - W[:, 0] * L[:, 2]
@@ -138,7 +138,8 @@ class ChainPlan:
             return p, None, J
         J[3:] = np.moveaxis(W, 0, 1)
         J[3:, self.slides] = 0.0
-        R = np.stack(cols, axis=1)
+        R = np.empty((3, 3, N))
+        R[:, 0], R[:, 1], R[:, 2] = cols
         if self.R_site is not None:
             R = np.einsum("acn,cb->abn", R, self.R_site)
         return p, R, J

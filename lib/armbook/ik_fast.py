@@ -47,13 +47,14 @@ class FastIteration:
         self.y3, self.y6 = np.empty(3), np.empty(6)
         self.e3, self.e6 = np.empty(3), np.empty(6)
         self.R_err, self.quat = np.empty((3, 3)), np.empty(4)
-        self.dq, self.tmp = np.empty(n), np.empty(n)
+        self.dq = np.empty(n)
         # A joint "touches" a limit when q <= lo or q >= hi; unlimited joints never do.
-        self.lo = np.where(solver.limited, solver.lower, -np.inf)
-        self.hi = np.where(solver.limited, solver.upper, np.inf)
+        # (Python floats: for six numbers a loop over a list is faster than numpy's comparisons)
+        self.lo = np.where(solver.limited, solver.lower, -np.inf).tolist()
+        self.hi = np.where(solver.limited, solver.upper, np.inf).tolist()
 
     def _touches(self, q: np.ndarray) -> bool:
-        return bool((q <= self.lo).any() or (q >= self.hi).any())
+        return not all(lo < x < hi for lo, x, hi in zip(self.lo, q.tolist(), self.hi))
 
     def run(self, arm, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, stall_iter, max_step, keep):
         """Iterate from q (a valid start) as the readable loop does; ``keep`` = 1 - STALL_PROGRESS.
@@ -68,7 +69,7 @@ class FastIteration:
         J, A, diag, y = (self.J6, self.A6, self.diag6, self.y6) if pose else (self.J3, self.A3, self.diag3, self.y3)
         m = 6 if pose else 3
         lam2 = lam * lam
-        dq, tmp = self.dq, self.tmp
+        dq = self.dq
         solver, model, data, sid = self.solver, arm.model, arm.data, arm.site_id
         history, history_rot = [], []
         best_score, best = math.inf, (q, math.inf, 0.0)
@@ -83,15 +84,13 @@ class FastIteration:
             err_pos = math.sqrt(e_pos @ e_pos)
             if pose:
                 np.matmul(R_target, data.site_xmat[sid].reshape(3, 3).T, out=self.R_err)
-                quat = self.quat
-                mujoco.mju_mat2Quat(quat, self.R_err.ravel())
-                if quat[0] < 0:
-                    np.negative(quat, out=quat)
-                s = math.sqrt(quat[1] ** 2 + quat[2] ** 2 + quat[3] ** 2)
-                if s < 1e-15:
-                    np.multiply(quat[1:], 2.0, out=e_rot)
-                else:
-                    np.multiply(quat[1:], 2.0 * math.atan2(s, quat[0]) / s, out=e_rot)
+                mujoco.mju_mat2Quat(self.quat, self.R_err.ravel())
+                qw, qx, qy, qz = self.quat.tolist()  # so3_log's arithmetic, on Python floats
+                if qw < 0:
+                    qw, qx, qy, qz = -qw, -qx, -qy, -qz
+                s = math.sqrt(qx ** 2 + qy ** 2 + qz ** 2)
+                f = 2.0 if s < 1e-15 else 2.0 * math.atan2(s, qw) / s
+                e_rot[0], e_rot[1], e_rot[2] = qx * f, qy * f, qz * f
                 err_rot = math.sqrt(e_rot @ e_rot)  # np.linalg.norm's own arithmetic, without its overhead
                 score = math.sqrt(e @ e)
                 history_rot.append(err_rot)
@@ -126,7 +125,7 @@ class FastIteration:
                 step = np.multiply(step, alpha, out=dq)
             # 3. shorten to max_step, advance within the limits
             if max_step is not None:
-                biggest = float(np.abs(step, out=tmp).max())
+                biggest = max(map(abs, step.tolist()))
                 if biggest > max_step:
                     step = np.multiply(step, max_step / biggest, out=dq)
             q_next = q + step

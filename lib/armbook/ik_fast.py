@@ -70,7 +70,8 @@ class FastIteration:
         m = 6 if pose else 3
         lam2 = lam * lam
         dq = self.dq
-        solver, model, data, sid = self.solver, arm.model, arm.data, arm.site_id
+        solver, data, sid = self.solver, arm.data, arm.site_id
+        site_p, site_RT = data.site_xpos[sid], data.site_xmat[sid].reshape(3, 3).T  # views, valid across updates
         history, history_rot = [], []
         best_score, best = math.inf, (q, math.inf, 0.0)
         ref_score, ref_iter = math.inf, 0
@@ -80,10 +81,10 @@ class FastIteration:
         for k in range(max_iter + 1):
             arm.update_unchecked(q)
             # 1. the error, as IKSolver._error computes it
-            np.subtract(p_target, data.site_xpos[sid], out=e_pos)
+            np.subtract(p_target, site_p, out=e_pos)
             err_pos = math.sqrt(e_pos @ e_pos)
             if pose:
-                np.matmul(R_target, data.site_xmat[sid].reshape(3, 3).T, out=self.R_err)
+                np.matmul(R_target, site_RT, out=self.R_err)
                 mujoco.mju_mat2Quat(self.quat, self.R_err.ravel())
                 qw, qx, qy, qz = self.quat.tolist()  # so3_log's arithmetic, on Python floats
                 if qw < 0:

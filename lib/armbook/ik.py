@@ -146,6 +146,8 @@ class IKSolver:
         self.wraps = np.array([j.kind == "hinge" and j.limited and j.upper - j.lower >= 2 * math.pi for j in self.joints])
         self._can_hold = self.limited & ~self.wraps
         self._all_limited = bool(self.limited.all())
+        self._lo_list = np.where(self.limited, self.lower, -np.inf).tolist()
+        self._hi_list = np.where(self.limited, self.upper, np.inf).tolist()
         #: The fast path's scratch, kept across solves (see armbook.ik_fast).
         self._fast = FastIteration(self)
 
@@ -283,6 +285,9 @@ class IKSolver:
     def _start(self, q0, arm: ArmState, warm: bool) -> np.ndarray:
         """q0 if given; else the caller's data (a warm start) or, without data, the model's qpos0."""
         if q0 is not None:
+            if (isinstance(q0, np.ndarray) and q0.dtype == np.float64 and q0.shape == self.lower.shape
+                    and all(lo <= x <= hi for lo, x, hi in zip(self._lo_list, q0.tolist(), self._hi_list))):
+                return q0.copy()  # a valid start, as check_q would return it (NaN fails the comparisons)
             return check_q(self.joints, q0, name="q0")[0]  # wrong length, NaN or outside a limit: clear errors
         start, where = (arm.q, "the joint values in data") if warm else (self.model.qpos0[arm.qpos_adr], "the model's qpos0")
         try:

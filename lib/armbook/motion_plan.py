@@ -205,12 +205,12 @@ class PickPlacePlanner:
             segments.append(Segment(name, "joint", clock[0] + t, q, np.full(t.size, gripper)))
             clock[0] += duration
 
-        def line(name: str, a: str, b: str, q_a, gripper: float, speed: float = TOOL_SPEED):
+        def line(name: str, a: str, b: str, q_a, gripper: float, speed: float = TOOL_SPEED) -> np.ndarray:
             length = float(np.linalg.norm(poses[b][:3, 3] - poses[a][:3, 3]))
             duration = max(0.6, PEAK_SPEED_FACTOR * length / speed)
             tracked = self.track_line(poses[a], poses[b], q_a, duration, clock[0])
             if isinstance(tracked, str):
-                return f"{name} ({a.replace('_', '-')} to {b.replace('_', '-')}): {tracked}"
+                raise _Refused(f"{name} ({a.replace('_', '-')} to {b.replace('_', '-')}): {tracked}")
             segments.append(Segment(name, "line", tracked[0], tracked[1], np.full(tracked[0].size, gripper)))
             clock[0] += duration
             return tracked[1][-1]
@@ -221,28 +221,25 @@ class PickPlacePlanner:
             segments.append(Segment(name, "grip", clock[0] + t, np.tile(q, (t.size, 1)), g))
             clock[0] += t[-1]
 
-        joint_move("to pre-grasp", q_start, key_q["pre_grasp"], OPEN)
-        q = line("approach", "pre_grasp", "grasp", key_q["pre_grasp"], OPEN, speed=TOOL_SPEED / 2)
-        if isinstance(q, str):
-            return Plan(task, False, "refused before any motion: " + q)
-        grip("close", q, OPEN, CLOSED)
-        for step in (("lift", "grasp", "lift", None), ("carry", None, None, None),
-                     ("lower", "carry", "pre_place", None), ("place", "pre_place", "place", TOOL_SPEED / 2)):
-            name, a, b, speed = step
-            if name == "carry":
-                joint_move("carry", q, key_q["carry"], CLOSED)
-                q = key_q["carry"]
-                continue
-            q = line(name, a, b, q, CLOSED, speed=speed or TOOL_SPEED)
-            if isinstance(q, str):
-                return Plan(task, False, "refused before any motion: " + q)
-        grip("release", q, CLOSED, OPEN)
-        q = line("retreat", "place", "retreat", q, OPEN)
-        if isinstance(q, str):
-            return Plan(task, False, "refused before any motion: " + q)
+        try:
+            joint_move("to pre-grasp", q_start, key_q["pre_grasp"], OPEN)
+            q = line("approach", "pre_grasp", "grasp", key_q["pre_grasp"], OPEN, speed=TOOL_SPEED / 2)
+            grip("close", q, OPEN, CLOSED)
+            q = line("lift", "grasp", "lift", q, CLOSED)
+            joint_move("carry", q, key_q["carry"], CLOSED)
+            q = line("lower", "carry", "pre_place", key_q["carry"], CLOSED)
+            q = line("place", "pre_place", "place", q, CLOSED, speed=TOOL_SPEED / 2)
+            grip("release", q, CLOSED, OPEN)
+            line("retreat", "place", "retreat", q, OPEN)
+        except _Refused as refusal:
+            return Plan(task, False, f"refused before any motion: {refusal}")
         message = (f"planned: {len(segments)} segments, {clock[0]:.1f} s; grasp on the {branches[0]} branch, "
                    f"place on the {branches[1]} branch")
         return Plan(task, True, message, segments, key_q, branches, float(grasp_yaw), float(place_yaw))
+
+
+class _Refused(Exception):
+    """A segment the planner cannot build; its message says why (caught in :meth:`PickPlacePlanner.plan`)."""
 
 
 @dataclass(frozen=True)

@@ -660,19 +660,19 @@ print(f"analytic, batched ({len(poses)} poses in one call): {t_batch * 1e3:.4f} 
 
 # %% [markdown]
 # What holds of "orders of magnitude"? Per call, in this book's Python, the closed form is only a
-# few times faster, although it does far less arithmetic (a fixed handful of square roots and
-# arctangents per branch, against a dozen or more iterations of FK, Jacobian and linear solve):
-# at these sizes both are dominated by Python's cost per call and per small array operation, not
-# by the arithmetic. Only when that overhead is shared over many poses (the batched call) does
-# the gap grow to an order of magnitude or more. The claim describes the arithmetic, which
-# compiled code would show; in Python it holds only for the batched solver, and only in part.
+# little faster than one iterative solve (which runs on a fast path, `armbook.ik_fast`: the same
+# iterates without the allocations), although it does far less arithmetic (a
+# fixed handful of square roots and arctangents per branch, against a dozen or more iterations of
+# FK, Jacobian and linear solve): at these sizes both are dominated by Python's cost per call and
+# per small array operation, not by the arithmetic. Only when that overhead is shared over many
+# poses (the batched call) does the gap grow to an order of magnitude or more. The claim describes
+# the arithmetic, which compiled code would show; in Python it holds only for the batched solver.
 #
 # `benchmarks/RESULTS.md` times the same single-call comparison (1,000 other poses, median per
-# solve, the solvers taking turns in blocks) and finds a ratio of the same size: a few times.
-# An earlier version of this cell printed a larger ratio: it divided *mean* times of two loops
-# run one after the other, so the slow failing solves counted in full and any load from other
-# processes fell on one loop only. Here the two solvers take turns on each pose and the medians
-# are compared, as in the benchmark; the ratio still moves with the machine's load.
+# solve, the solvers taking turns in blocks) and finds the same: one closed-form call for all
+# eight solutions costs about as much as one iterative pose solve with α = 0.5, and more than one
+# with α = 1. Here the two solvers take turns on each pose and the medians are compared, as in the
+# benchmark; the ratio still moves with the machine's load.
 #
 # ## Deep dive: how many solutions does arm6 really have?
 #

@@ -85,7 +85,7 @@ def follow_target(start=(-0.35, 0.15, 0.30), *, keyframe: str = "ik_start", lam:
         view.update()
         plot.draw(result)
         colour = "green" if result.success else "#c00"
-        q_deg = ", ".join(f"{math.degrees(v):.0f}" for v in result.q)
+        q_deg = ", ".join(f"{round(math.degrees(v))}" for v in result.q)  # round(): never "-0"
         readout.value = (f"<b style='color:{colour}'>{'reached' if result.success else 'NOT reached'}</b> "
                          f"target ({target[0]:.2f}, {target[1]:.2f}, {target[2]:.2f}) m &middot; "
                          f"{result.iterations} iterations &middot; residual {result.residual * 1000:.3g} mm<br>"

@@ -1,7 +1,9 @@
 """The exported HTML book in a real browser, opened from disk with the network off.
 
 Every page: no console errors, no failed requests, every image loaded, the equations typeset,
-and each pre-rendered scrubber showing a different frame when it is moved.
+and each pre-rendered scrubber showing a different frame when it is moved. Where a live view
+runs (tests/test_live_html.py), its scrubbers are folded under it; the scrubber tests unfold
+them first, as a reader does by clicking "Pre-rendered frames".
 """
 
 from __future__ import annotations
@@ -48,7 +50,16 @@ def open_page(context, url):
     page.wait_for_load_state("load")
     if page.locator('script[src*="mathjax/MathJax.js"]').count():  # Sphinx loads MathJax where there is math
         page.wait_for_selector("body[data-mathjax-done]", timeout=60_000)
+    page.wait_for_function("() => Array.from(document.querySelectorAll('.armbook-live'))"
+                           ".every(r => r.dataset.state !== 'pending')", timeout=60_000)  # live views started
     return page, problems
+
+
+def unfold_scrubbers(page) -> None:
+    """Open the pre-rendered frames that a running live view has folded, as a reader would."""
+    folded = page.locator("details.armbook-fallback:not([open]) > summary")
+    for k in range(folded.count()):
+        folded.first.click()
 
 
 @pytest.mark.parametrize("name", PAGES)
@@ -70,6 +81,7 @@ def test_page_works_offline(book, offline_context, name):
 @pytest.mark.parametrize("name", PAGES)
 def test_every_scrubber_changes_frame_when_moved(book, offline_context, name):
     page, problems = open_page(offline_context, (book / name).as_uri())
+    unfold_scrubbers(page)
     scrubbers = page.locator(".armbook-scrubber")
     for k in range(scrubbers.count()):
         scrubber = scrubbers.nth(k)
@@ -143,6 +155,7 @@ def test_every_scrubber_frame_shows_the_right_text(book, offline_context, name):
     text, not its HTML source, and the pictures are that frame's pictures."""
     payloads = scrubber_payloads((book / name).read_text(encoding="utf-8"))
     page, problems = open_page(offline_context, (book / name).as_uri())
+    unfold_scrubbers(page)
     scrubbers = page.locator(".armbook-scrubber")
     assert scrubbers.count() == len(payloads)
     for k, payload in enumerate(payloads):

@@ -14,6 +14,9 @@ dark mode and a download button; this module only prepares the sources:
 * live widget views are dropped, because without a kernel they would be dead boxes; a demo that
   recorded a kernel-free scrubber (:mod:`armbook.interactive`) keeps it as HTML, and a widget
   with no fallback is replaced by a note that says so;
+* every demo that :mod:`armbook.live` knows runs live: real MuJoCo (WebAssembly) in the reader's
+  browser, its spec derived here from the stored output and the demo call (no re-execution),
+  with the scrubber kept, folded, as the fallback;
 * math is typeset by a MathJax shipped inside the book (from the ``jupyter-server-mathjax``
   package, with its STIX-Web fonts), so no page loads anything from the network.
 
@@ -32,6 +35,8 @@ import time
 from pathlib import Path
 
 import nbformat
+
+from armbook import live
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS_DIR = REPO_ROOT / "notebooks"
@@ -139,6 +144,7 @@ def prepare_sources(notebooks: list[Path], src: Path) -> list[str]:
     for path in notebooks:
         nb = nbformat.read(path, as_version=4)
         strip_live_widgets(nb)
+        live.attach_live(nb)
         for cell in nb.cells:
             if cell.cell_type == "markdown":
                 cell.source = rewrite_links(cell.source)
@@ -186,7 +192,7 @@ def sphinx_config() -> dict:
         "html_theme": "sphinx_book_theme",
         "html_title": "armbook",
         "html_static_path": [STATIC],
-        "html_js_files": [("armbook-mathjax-done.js", {"priority": 200})],
+        "html_js_files": [("armbook-mathjax-done.js", {"priority": 200}), (live.LOADER_JS, {"defer": "defer"})],
         "html_context": {"default_mode": "auto"},
         "html_theme_options": {"home_page_in_toc": True, "show_toc_level": 2, "use_download_button": True},
         "html_show_sphinx": False,
@@ -217,6 +223,7 @@ def build_book(out_dir: Path, notebooks: list[Path] | None = None, quiet: bool =
         chapters = prepare_sources(notebooks, src)
         copy_mathjax(src / STATIC)
         (src / STATIC / "armbook-mathjax-done.js").write_text(MATHJAX_DONE_JS)
+        live.copy_live_static(src / STATIC)
         warnings = io.StringIO()
         nocolor()
         with patch_docutils(None), docutils_namespace():  # as sphinx-build does: one build's docutils state

@@ -1,0 +1,317 @@
+"""Live MuJoCo views in the HTML book: which demos run live, and the spec each one hands the page.
+
+The exported book runs real MuJoCo in the reader's browser (the official WebAssembly build,
+bundled with three.js into ``armbook/static/armbook-live.js`` by ``web/build.mjs``). A live
+view needs the facts that the WebAssembly bindings cannot give (their boolean arrays, such as
+``jnt_limited``, do not bind) or that only the Python demo knows: the sliders with their names,
+ranges and units as in JupyterLab, the start configuration, the camera and the readouts.
+
+They are derived here **at build time**, from the stored notebook alone: :func:`attach_live`
+finds each code cell whose stored output holds a pre-rendered scrubber, reads the demo call in
+its source (``arm_explorer()``, ``follow_target(start=(...))``), binds its literal arguments
+to the real function's signature (so the defaults are the function's own) and writes, next to
+the scrubber, a ``<div class="armbook-live" data-spec=...>`` that the page script turns into
+the live view. The scrubber stays, folded, as the fallback where WebGL or the script is
+missing; the page says which of the two is showing. Nothing is re-executed, so the stored
+outputs do not change.
+
+:data:`LIVE` lists the demos that run live; :data:`PRE_RENDERED` the ones that stay
+pre-rendered, each with the reason.
+"""
+
+from __future__ import annotations
+
+import ast
+import html
+import inspect
+import json
+import math
+import shutil
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from armbook.arm import ArmState
+from armbook.joints import Joint, scalar_joints
+from armbook.models import MODELS_DIR
+
+STATIC_DIR = Path(__file__).resolve().parent / "static"
+BUNDLE = "armbook-live.js"
+MODELS_JS = "armbook-models.js"
+LOADER_JS = "armbook-live-loader.js"
+ARM_JOINTS = ["j1", "j2", "j3", "j4", "j5", "j6"]
+
+#: Demos whose scrubbers stay the only form in the book, and why.
+PRE_RENDERED = {
+    "base_frames_explorer": "its sliders move the arm's base (a body pose), not a joint",
+    "two_link_fk": "a matplotlib drawing of the trigonometry, not a MuJoCo view",
+    "annulus_explorer": "a plot of the 2-link workspace, not a MuJoCo view",
+    "slice_explorer": "density plots of a million sampled configurations, not a MuJoCo view",
+    "planar_jacobian_demo": "a plot of the planar arm and its ellipse, not a MuJoCo view",
+    "sweep_explorer": "plots of a numeric sweep (ε, λ), not a MuJoCo view",
+    "solution_browser": "it steps through the analytic IK solutions, and the analytic solver is not ported to the browser",
+    "self_motion_explorer": "its slider integrates the reader's own null-space projector, a Python function",
+}
+
+#: The page script, once per page: if the page has a live view, load the models, then the bundle.
+LOADER = """(function () {
+  var dir = document.currentScript.src.replace(/[^/]*$/, "");
+  function missing() {  // the script is not in this copy of the book: say that the frames are pre-rendered
+    document.querySelectorAll(".armbook-live").forEach(function (root) {
+      root.dataset.state = "failed";
+      root.querySelector(".armbook-live-status").textContent =
+        "Pre-rendered: the live-view script is missing from this copy of the book; the frames below were recorded in JupyterLab.";
+    });
+  }
+  function go() {
+    if (!document.querySelector(".armbook-live")) return;
+    ["%s", "%s"].forEach(function (name) {
+      var s = document.createElement("script");
+      s.src = dir + name;
+      s.async = false;  // run in this order
+      s.onerror = missing;
+      document.head.appendChild(s);
+    });
+  }
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", go); else go();
+})();
+""" % (MODELS_JS, BUNDLE)
+
+
+# --- the parts of a spec ----------------------------------------------------------------------
+
+
+def joint_slider_spec(joint: Joint, value: float) -> dict:
+    """A slider as :func:`armbook.sliders.joint_slider` makes it: hinges in degrees, slides in metres."""
+    if joint.kind == "hinge":
+        return {"name": joint.name, "label": f"{joint.name} [deg]", "unit": "deg", "qpos": [joint.qpos_adr],
+                "min": math.degrees(joint.lower), "max": math.degrees(joint.upper), "step": 0.5,
+                "value": math.degrees(value), "decimals": 1}
+    return {"name": joint.name, "label": f"{joint.name} [m]", "unit": "m", "qpos": [joint.qpos_adr],
+            "min": joint.lower, "max": joint.upper, "step": 0.0005, "value": value, "decimals": 4}
+
+
+def camera_spec(model, camera) -> dict:
+    """A model camera by name, or a :class:`armbook.view.FreeCamera` with MuJoCo's free-camera fovy."""
+    if isinstance(camera, str):
+        return {"name": camera}
+    return {"lookat": list(map(float, camera.lookat)), "distance": float(camera.distance),
+            "azimuth": float(camera.azimuth), "elevation": float(camera.elevation),
+            "fovy": float(model.vis.global_.fovy)}
+
+
+def arm_spec(arm: ArmState, title: str, camera, *, extra_sliders=(), readouts=("pose",), width=480, height=360) -> dict:
+    """The spec of a joint-slider view of ``arm``, starting at its current configuration."""
+    spec = {"model": arm.model_name, "title": title, "site": "end_effector", "width": width, "height": height,
+            "qpos": [float(v) for v in arm.data.qpos], "camera": camera_spec(arm.model, camera),
+            "sliders": [joint_slider_spec(j, float(v)) for j, v in zip(arm.joints, arm.q)] + list(extra_sliders)}
+    if "sigma" in readouts:
+        spec["jac_dofs"] = [int(j.dof_adr) for j in arm.joints]
+    return spec
+
+
+# --- the live demos -------------------------------------------------------------------------
+
+
+def _arm(model_name: str, keyframe: str | None = None, site: str = "end_effector", joints=None) -> ArmState:
+    arm = ArmState.load(model_name, site=site, joints=joints, keyframe=keyframe)
+    arm.model_name = model_name
+    return arm
+
+
+def _explorer(args: dict) -> dict:
+    from armbook.demos.anatomy import FINGERS, WRIST_AXIS_RGBA
+
+    arm = _arm("arm6", args["keyframe"], joints=ARM_JOINTS)
+    fingers = scalar_joints(arm.model, list(FINGERS))
+    ArmState(arm.model, None, list(FINGERS), arm.data).update([args["opening"]] * len(FINGERS))
+    gripper = {"name": "gripper", "label": "gripper [m]", "unit": "m", "qpos": [f.qpos_adr for f in fingers],
+               "min": max(f.lower for f in fingers), "max": min(f.upper for f in fingers), "step": 0.0005,
+               "value": float(args["opening"]), "decimals": 4}
+    spec = arm_spec(arm, "The 6-axis arm, joint by joint", "iso", extra_sliders=[gripper],
+                    width=args["width"], height=args["height"])
+    if args["show_wrist_axes"]:
+        spec["lines"] = [{"joint": _joint_index(arm.model, name), "half": half, "radius": r, "rgba": list(rgba)}
+                         for (name, rgba), half, r in zip(WRIST_AXIS_RGBA.items(), (0.17, 0.17, 0.27), (0.006, 0.006, 0.0042))]
+    return spec
+
+
+def _joint_index(model, name: str) -> int:
+    from armbook.models import joint_id
+
+    return int(joint_id(model, name))
+
+
+def _dh_frames(args: dict) -> dict:
+    from armbook.view import FreeCamera
+
+    camera = args["camera"] or FreeCamera(lookat=(-0.15, 0.0, 0.42), distance=1.25, azimuth=30.0, elevation=-20.0)
+    spec = arm_spec(_arm("arm6", joints=ARM_JOINTS), "FK of the 6-axis arm, live", camera)
+    spec["note"] = "The DH frames are drawn in the pre-rendered frames below; the live view shows MuJoCo's FK."
+    return spec
+
+
+def _jacobian(args: dict) -> dict:
+    from armbook.demos.jacobian import AXIS_RGBA, ELLIPSOID_RGBA, VELOCITY_SCALE
+
+    spec = arm_spec(_arm("arm6", args["keyframe"], joints=ARM_JOINTS), "The Jacobian of the 6-axis arm, live", "iso",
+                    readouts=("pose", "sigma"), width=args["width"], height=args["height"])
+    spec["ellipsoid"] = {"scale": VELOCITY_SCALE, "rgba": list(ELLIPSOID_RGBA), "axes_rgba": [list(c) for c in AXIS_RGBA]}
+    return spec
+
+
+def _singularity(args: dict) -> dict:
+    from armbook.studies.ch07_singularities import arm6_singular_poses
+    from armbook.demos.singularity import ARM6_SLIDER_RANGE_DEG
+
+    arm = _arm("arm6", joints=ARM_JOINTS)
+    pose = arm6_singular_poses(arm.model)[args["kind"]]
+    q = pose.q.copy()
+    q[pose.joint] += math.radians(ARM6_SLIDER_RANGE_DEG / 2)  # where the JupyterLab slider starts
+    arm.update(q)
+    spec = arm_spec(arm, f"The {args['kind']} singularity, live", args["camera"], readouts=("pose", "sigma"))
+    spec["note"] = f"{pose.why}: move {arm.names[pose.joint]} towards {math.degrees(pose.q[pose.joint]):.1f} deg."
+    return spec
+
+
+def _follow(args: dict) -> dict:
+    from armbook.ik import STALL_PROGRESS, IKSolver
+
+    arm = _arm("arm6", args["keyframe"])
+    solver = IKSolver(arm.model, "end_effector")
+    defaults = {k: p.default for k, p in inspect.signature(IKSolver.solve).parameters.items()}  # the demo passes none of these
+    spec = arm_spec(arm, "Drag the target: DLS IK in the browser", args["camera"])
+    ranges = {"x": (-0.8, 0.8), "y": (-0.8, 0.8), "z": (-0.3, 1.0)}  # as armbook.demos.ik.follow_target
+    spec["sliders"] = [{"name": k, "label": f"{k} [m]", "unit": "m", "target": i, "qpos": [], "min": lo, "max": hi,
+                        "step": 0.01, "value": float(v), "decimals": 2}
+                       for i, ((k, (lo, hi)), v) in enumerate(zip(ranges.items(), args["start"]))]
+    spec["ik"] = {"target": [float(v) for v in args["start"]],
+                  "qpos": [int(j.qpos_adr) for j in solver.joints], "dofs": [int(j.dof_adr) for j in solver.joints],
+                  "joints": [{"name": j.name, "lower": float(lo), "upper": float(hi), "limited": bool(lim), "wraps": bool(w)}
+                             for j, lo, hi, lim, w in zip(solver.joints, solver.lower, solver.upper, solver.limited, solver.wraps)],
+                  "options": {"lam": float(args["lam"]), "alpha": float(args["alpha"]), "tol": float(args["tol"]),
+                              **{"maxIter": defaults["max_iter"], "stallIter": defaults["stall_iter"],
+                                 "maxStep": defaults["max_step"]}, "stallProgress": STALL_PROGRESS}}
+    return spec
+
+
+def _tip_trace(args: dict) -> dict:
+    arm = _arm(args["model_name"], site="tip")
+    spec = arm_spec(arm, "The planar arm, live", "side")
+    spec["site"], spec["trace"] = "tip", True
+    return spec
+
+
+def _lazy(module: str, name: str) -> Callable:
+    def get():
+        import importlib
+
+        return getattr(importlib.import_module(module), name)
+    return get
+
+
+#: Demo function -> (where it lives, the spec builder).
+LIVE = {
+    "arm_explorer": (_lazy("armbook.demos.anatomy", "arm_explorer"), _explorer),
+    "arm6_dh_frames": (_lazy("armbook.demos.fk", "arm6_dh_frames"), _dh_frames),
+    "mujoco_tip_trace": (_lazy("armbook.demos.workspace", "mujoco_tip_trace"), _tip_trace),
+    "arm6_jacobian_demo": (_lazy("armbook.demos.jacobian", "arm6_jacobian_demo"), _jacobian),
+    "arm6_singularity_explorer": (_lazy("armbook.demos.singularity", "arm6_singularity_explorer"), _singularity),
+    "follow_target": (_lazy("armbook.demos.ik", "follow_target"), _follow),
+}
+
+
+# --- from a stored notebook to live views ---------------------------------------------------------
+
+
+class _NotLiteral:
+    """An argument of the demo call that is not a literal (a reader's function, a variable)."""
+
+
+def demo_call(source: str) -> tuple[str, dict] | None:
+    """(name, arguments) of the first call of a live demo in a cell's source, bound to its signature.
+
+    Literal arguments keep their value; others are a :class:`_NotLiteral`; missing ones get the
+    function's own defaults. None when the cell calls no live demo (or does not parse).
+    """
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return None
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.Call):
+            continue
+        name = node.func.id if isinstance(node.func, ast.Name) else getattr(node.func, "attr", None)
+        if name not in LIVE:
+            continue
+
+        def value(expr):
+            try:
+                return ast.literal_eval(expr)
+            except ValueError:
+                return _NotLiteral()
+
+        bound = inspect.signature(LIVE[name][0]()).bind(*map(value, node.args),
+                                                        **{k.arg: value(k.value) for k in node.keywords if k.arg})
+        bound.apply_defaults()
+        return name, dict(bound.arguments)
+    return None
+
+
+def live_html(spec: dict, fallback: str) -> str:
+    """The live view's placeholder (the page script fills it) and the scrubbers folded under it."""
+    note = f'<div class="armbook-live-note" style="font-size:90%">{html.escape(spec["note"])}</div>' if spec.get("note") else ""
+    return (f'<div class="armbook-demo"><div class="armbook-live" data-state="pending" data-spec="{html.escape(json.dumps(spec))}" '
+            'style="border:1px solid #9ab;padding:8px;margin:6px 0;max-width:980px">'
+            f'<div style="font-weight:bold">{html.escape(spec["title"])}</div>'
+            '<div class="armbook-live-status" style="font-size:90%;color:#555">Pre-rendered: the frames below were '
+            "recorded in JupyterLab (a live view starts here where JavaScript and WebGL are available).</div>"
+            f'{note}<div class="armbook-live-view"></div></div>'
+            '<details class="armbook-fallback" open><summary>Pre-rendered frames (recorded in JupyterLab)</summary>'
+            f"{fallback}</details></div>")
+
+
+def attach_live(nb) -> int:
+    """Give every live demo's stored scrubber output of ``nb`` its live view, in place; return how many."""
+    count = 0
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        for out in cell.get("outputs", []):
+            text = out.get("data", {}).get("text/html")
+            if not text or "armbook-scrubber" not in "".join(text):
+                continue
+            call = demo_call(cell.source)
+            if call is None:
+                continue
+            name, args = call
+            out["data"]["text/html"] = live_html(LIVE[name][1](args), "".join(text))
+            count += 1
+    return count
+
+
+def models_js(folder: Path = MODELS_DIR) -> str:
+    """Every MJCF model of the book as ``window.ARMBOOK_MODELS = {name: xml}``."""
+    models = {p.stem: p.read_text(encoding="utf-8") for p in sorted(Path(folder).glob("*.xml"))}
+    return "window.ARMBOOK_MODELS = " + json.dumps(models, sort_keys=True).replace("</", "<\\/") + ";\n"
+
+
+def copy_live_static(static: Path) -> None:
+    """Put the bundle, the models and the loader into the book's ``_static``."""
+    bundle = STATIC_DIR / BUNDLE
+    if not bundle.is_file():
+        raise FileNotFoundError(f"{bundle} is missing: build it with `cd web && npm ci && node build.mjs`")
+    shutil.copyfile(bundle, static / BUNDLE)
+    (static / MODELS_JS).write_text(models_js(), encoding="utf-8")
+    (static / LOADER_JS).write_text(LOADER, encoding="utf-8")
+
+
+def random_configurations(model, n: int, seed: int = 0) -> np.ndarray:
+    """``n`` qpos vectors of ``model`` with every scalar joint uniform in its range (the tests' FK check)."""
+    rng = np.random.default_rng(seed)
+    out = np.tile(np.array(model.qpos0, dtype=float), (n, 1))
+    for j in scalar_joints(model):
+        out[:, j.qpos_adr] = rng.uniform(j.lower, j.upper, n)
+    return out
+

@@ -287,3 +287,13 @@ def test_pages_without_live_views_do_not_load_the_bundle(book, context):
     assert not re.search(r"armbook-live\.js", page.evaluate("Array.from(document.scripts).map(s => s.src).join(' ')"))
     assert problems == []
     page.close()
+
+
+def test_the_latency_benchmark_runs(book, repo):
+    """benchmarks/live_latency.py on this book with a few moves (it prints figures; nothing is asserted on them)."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, str(repo / "benchmarks" / "live_latency.py"), "--moves", "3", "--loads", "1",
+                          "--out", str(book)], check=True, capture_output=True, text=True, timeout=600).stdout
+    assert out.count("slider to pixels") == 3 and "load to live" in out and "machine load" in out

@@ -84,8 +84,9 @@ def open_live(context, url, allow=()):
 
 
 def test_the_book_has_live_views():
-    assert sum(LIVE_PAGES.values()) >= 7, LIVE_PAGES
-    for demo in ("arm_explorer", "arm6_jacobian_demo", "arm6_singularity_explorer", "follow_target"):
+    assert sum(LIVE_PAGES.values()) >= 9, LIVE_PAGES
+    for demo in ("arm_explorer", "arm6_dh_frames", "mujoco_tip_trace", "arm6_jacobian_demo", "arm6_singularity_explorer",
+                 "follow_target", "self_motion_explorer"):
         assert page_of(demo) in LIVE_PAGES
 
 
@@ -297,3 +298,54 @@ def test_the_latency_benchmark_runs(book, repo):
     out = subprocess.run([sys.executable, str(repo / "benchmarks" / "live_latency.py"), "--moves", "3", "--loads", "1",
                           "--out", str(book)], check=True, capture_output=True, text=True, timeout=600).stdout
     assert out.count("slider to pixels") == 3 and "load to live" in out and "machine load" in out
+
+
+def test_self_motion_path_is_drawn_live_with_the_tip_held(book, context):
+    """Chapter 9: the s slider walks the path armbook.self_motion integrates; MuJoCo in the page
+    finds the tip where it was held."""
+    from armbook.arm import ArmState
+    from armbook.self_motion import SelfMotion
+    from armbook.studies.ch09_redundancy import SELF_MOTION_DIRECTION
+
+    page, problems = open_live(context, (book / page_of("self_motion_explorer")).as_uri())
+    k = page.evaluate("armbookLive.demos.findIndex(d => d && d.spec.hold)")
+    arm = ArmState.load("planar_3link", "tip", keyframe="folded")
+    path = SelfMotion(arm.model, "tip", plane="xz").path(arm.q, SELF_MOTION_DIRECTION, h=0.02, s_max=2 * math.pi)
+    for i in (0, len(path.s) // 3, len(path.s) - 1):
+        v = move(page, k, "s", i)
+        spec = page.evaluate("k => armbookLive.demos[k].spec", k)
+        q = [v["qpos"][a] for a in spec["sliders"][0]["qpos"]]
+        assert np.abs(np.array(q) - path.Q[i]).max() < 1e-12
+        assert math.dist(v["p"], spec["hold"]["p"]) < 1e-6, "the tip stays where it was held"
+        assert float(page.locator(".armbook-drift").nth(0).inner_text()) < 1e-6
+    assert problems == []
+    page.close()
+
+
+def test_explore_walk_traces_every_step(book, context):
+    """Chapter 4: the explore slider walks the raster path; each configuration passed joins the trace."""
+    page, problems = open_live(context, (book / page_of("mujoco_tip_trace")).as_uri())
+    k = page.evaluate("armbookLive.demos.findIndex(d => d && d.spec.trace)")
+    n0 = page.evaluate("k => armbookLive.demos[k].trace.n", k)
+    pixels = canvas_pixels(page, k)
+    move(page, k, "explore", 120)
+    assert page.evaluate("k => armbookLive.demos[k].trace.n", k) == n0 + 120
+    assert canvas_pixels(page, k) != pixels
+    shown = page.evaluate("k => Array.from(document.querySelectorAll('.armbook-live')[k].querySelectorAll('output')).map(o => o.textContent)", k)
+    assert shown[0] != "0.0" or shown[1] != "0.0", "the joint sliders follow the walk"
+    assert problems == []
+    page.close()
+
+
+def test_demos_that_stay_pre_rendered_say_why(book):
+    from armbook.live import PRE_RENDERED, called_demo
+
+    seen = set()
+    for nb in book_notebooks():
+        cells = nbformat.read(nb, as_version=4).cells
+        names = {called_demo(c.source) for c in cells if c.cell_type == "code"} & set(PRE_RENDERED)
+        text = (book / page_name(nb)).read_text(encoding="utf-8")
+        for name in names:
+            assert "Pre-rendered only (no live view in the book: " + PRE_RENDERED[name].split(",")[0] in text.replace("&#x27;", "'"), name
+        seen |= names
+    assert len(seen) >= 5, seen

@@ -51,7 +51,6 @@ PRE_RENDERED = {
     "planar_jacobian_demo": "a plot of the planar arm and its ellipse, not a MuJoCo view",
     "sweep_explorer": "plots of a numeric sweep (ε, λ), not a MuJoCo view",
     "solution_browser": "it steps through the analytic IK solutions, and the analytic solver is not ported to the browser",
-    "self_motion_explorer": "its slider integrates the reader's own null-space projector, a Python function",
 }
 
 #: The page script, once per page: if the page has a live view, load the models, then the bundle.
@@ -196,10 +195,40 @@ def _follow(args: dict) -> dict:
     return spec
 
 
+def path_slider(name: str, label: str, values, Q, joints, start: int, decimals: int, **extra) -> dict:
+    """A slider over a stored path of configurations ``Q`` (one row per value), for the page script."""
+    return {"name": name, "label": label, "unit": "", "qpos": [int(j.qpos_adr) for j in joints], "min": 0,
+            "max": len(Q) - 1, "step": 1, "value": start, "start": start, "decimals": decimals,
+            "values": [float(v) for v in values], "path": np.asarray(Q, dtype=float).tolist(), **extra}
+
+
 def _tip_trace(args: dict) -> dict:
+    from armbook.workspace import raster_2link
+
     arm = _arm(args["model_name"], site="tip")
     spec = arm_spec(arm, "The planar arm, live", "side")
+    path = raster_2link(args["n_explore"], arm.lower, arm.upper)
+    spec["sliders"].append(path_slider("explore", "explore step", range(len(path)), path, arm.joints, 0, 0,
+                                       trace_between=True))
     spec["site"], spec["trace"] = "tip", True
+    return spec
+
+
+def _self_motion(args: dict) -> dict:
+    from armbook.demos.redundancy import HOLD_RGBA
+    from armbook.self_motion import SelfMotion
+
+    arm = _arm("planar_3link", args["keyframe"], site="tip")
+    motion = SelfMotion(arm.model, "tip", plane="xz")  # the library's projector (the reader's is a notebook function)
+    path = motion.path(arm.q, args["direction"], h=args["h"], s_max=args["s_max"], correct=True)
+    start = path.index(0.0)
+    spec = arm_spec(arm, "Self-motion of the planar 3-link arm, live", "side")
+    spec["sliders"] = [path_slider("s", "s [rad]", path.s, path.Q, arm.joints, start, 2)]
+    spec["site"] = "tip"
+    spec["hold"] = {"p": [float(path.p_hold[0]), 0.0, float(path.p_hold[1])], "radius": 0.045,  # 0.035 in JupyterLab: inside the link
+                    "rgba": list(HOLD_RGBA)}
+    spec["note"] = ("The path (corrected null-space steps) is integrated by armbook.self_motion when the book is built; "
+                    "MuJoCo in this page draws each configuration and measures the tip's drift.")
     return spec
 
 
@@ -219,6 +248,7 @@ LIVE = {
     "arm6_jacobian_demo": (_lazy("armbook.demos.jacobian", "arm6_jacobian_demo"), _jacobian),
     "arm6_singularity_explorer": (_lazy("armbook.demos.singularity", "arm6_singularity_explorer"), _singularity),
     "follow_target": (_lazy("armbook.demos.ik", "follow_target"), _follow),
+    "self_motion_explorer": (_lazy("armbook.demos.redundancy", "self_motion_explorer"), _self_motion),
 }
 
 
@@ -272,8 +302,31 @@ def live_html(spec: dict, fallback: str) -> str:
             f"{fallback}</details></div>")
 
 
+def called_demo(source: str) -> str | None:
+    """The name of the first demo of :data:`LIVE` or :data:`PRE_RENDERED` that a cell's source calls."""
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return None
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call):
+            name = node.func.id if isinstance(node.func, ast.Name) else getattr(node.func, "attr", None)
+            if name in LIVE or name in PRE_RENDERED:
+                return name
+    return None
+
+
+def prerendered_html(reason: str, fallback: str) -> str:
+    """A demo that stays pre-rendered: its scrubbers, with a line that says so and why."""
+    return ('<div class="armbook-prerendered-note" style="font-size:90%;color:#555;margin-top:6px">'
+            f"Pre-rendered only (no live view in the book: {html.escape(reason)}).</div>{fallback}")
+
+
 def attach_live(nb) -> int:
-    """Give every live demo's stored scrubber output of ``nb`` its live view, in place; return how many."""
+    """Give every live demo's stored scrubber output of ``nb`` its live view, in place; return how many.
+
+    The scrubbers of a demo in :data:`PRE_RENDERED` get a line that says why they stay the only form.
+    """
     count = 0
     for cell in nb.cells:
         if cell.cell_type != "code":
@@ -282,12 +335,13 @@ def attach_live(nb) -> int:
             text = out.get("data", {}).get("text/html")
             if not text or "armbook-scrubber" not in "".join(text):
                 continue
-            call = demo_call(cell.source)
-            if call is None:
-                continue
-            name, args = call
-            out["data"]["text/html"] = live_html(LIVE[name][1](args), "".join(text))
-            count += 1
+            name = called_demo(cell.source)
+            if name in PRE_RENDERED:
+                out["data"]["text/html"] = prerendered_html(PRE_RENDERED[name], "".join(text))
+            elif name in LIVE:
+                _, args = demo_call(cell.source)
+                out["data"]["text/html"] = live_html(LIVE[name][1](args), "".join(text))
+                count += 1
     return count
 
 

@@ -71,8 +71,9 @@ class LiveDemo {
       const label = el("label", { style: "width:130px" }, s.label);
       const input = el("input", { type: "range", class: "armbook-live-slider", "data-name": s.name, min: s.min, max: s.max,
         step: s.step, value: s.value, style: "width:240px", "aria-label": s.label });
-      const out = el("output", { style: "width:70px;text-align:right" }, s.value.toFixed(s.decimals));
-      input.addEventListener("input", () => { out.textContent = Number(input.value).toFixed(s.decimals); this.moved(s, input); });
+      const shown = (x) => (s.path ? s.values[Math.round(x)] : Number(x)).toFixed(s.decimals);
+      const out = el("output", { style: "width:70px;text-align:right" }, shown(s.value));
+      input.addEventListener("input", () => { out.textContent = shown(input.value); this.moved(s, input); });
       row.append(label, input, out);
       side.append(row);
       this.inputs.push({ s, input, out });
@@ -95,6 +96,7 @@ class LiveDemo {
       this.trace.geometry.setDrawRange(0, 0);
       this.view.scene.add(new Points(this.trace.geometry, new PointsMaterial({ color: 0xd01010, size: 3, sizeAttenuation: false })));
     }
+    if (spec.hold) this.hold = this.view.addSphere(spec.hold.radius, spec.hold.rgba);
     if (spec.ik) {
       this.target = Float64Array.from(spec.ik.target);
       this.marker = this.view.addSphere(0.03, [0.1, 0.75, 0.2, 1]);
@@ -115,7 +117,28 @@ class LiveDemo {
 
   moved(s, input) {
     const v = Number(input.value);
-    if (s.target !== undefined) {
+    if (s.path) {
+      // a stored path of configurations (computed by the Python library at build time): the slider
+      // picks one; with trace_between every configuration passed over joins the trace
+      const i = Math.round(v), qpos = this.data.qpos, last = this.pathIndex ?? s.start ?? 0;
+      if (s.trace_between && this.trace) {
+        const stepDir = i >= last ? 1 : -1;
+        for (let k = last + stepDir; k !== i; k += stepDir) {
+          s.path[k].forEach((x, j) => { qpos[s.qpos[j]] = x; });
+          this.mj.mj_kinematics(this.model, this.data);
+          this.addTracePoint(Array.from(this.data.site_xpos.slice(3 * this.site, 3 * this.site + 3)));
+        }
+      }
+      s.path[i].forEach((x, j) => { qpos[s.qpos[j]] = x; });
+      this.pathIndex = i;
+      this.pathSlider = s;
+      for (const { s: o, input: oin, out } of this.inputs) { // the joint sliders follow the path
+        if (o.path || o.target !== undefined || !o.qpos.length) continue;
+        const x = o.unit === "deg" ? (qpos[o.qpos[0]] * 180) / Math.PI : qpos[o.qpos[0]];
+        oin.value = x;
+        out.textContent = x.toFixed(o.decimals);
+      }
+    } else if (s.target !== undefined) {
       this.target[s.target] = v;
       this.solve();
     } else {
@@ -206,11 +229,8 @@ class LiveDemo {
       ModelScene.placeSegment(l.mesh, [0, 1, 2].map((k) => a[k] - l.half * ax[k]), [0, 1, 2].map((k) => a[k] + l.half * ax[k]));
     }
     if (this.ellipsoid) this.placeEllipsoid(v);
-    if (this.trace && this.trace.n < TRACE_POINTS) {
-      this.trace.geometry.attributes.position.array.set(v.p, 3 * this.trace.n++);
-      this.trace.geometry.attributes.position.needsUpdate = true;
-      this.trace.geometry.setDrawRange(0, this.trace.n);
-    }
+    if (this.trace) this.addTracePoint(v.p);
+    if (this.hold) this.hold.position.set(...this.spec.hold.p);
     if (this.marker) {
       this.marker.position.set(...this.target);
       this.marker.material.color.setRGB(...(this.ikResult.success ? [0.1, 0.75, 0.2] : [0.85, 0.1, 0.1]));
@@ -220,6 +240,13 @@ class LiveDemo {
     this.redraws += 1;
     this.lastUpdateMs = performance.now() - t0;
     this.root.dataset.redraws = String(this.redraws);
+  }
+
+  addTracePoint(p) {
+    if (this.trace.n >= TRACE_POINTS) return;
+    this.trace.geometry.attributes.position.array.set(p, 3 * this.trace.n++);
+    this.trace.geometry.attributes.position.needsUpdate = true;
+    this.trace.geometry.setDrawRange(0, this.trace.n);
   }
 
   // The position ellipsoid {J_pos q̇ : |q̇| = 1} at the TCP, scaled, and its semi-axes σ_i u_i.
@@ -239,6 +266,13 @@ class LiveDemo {
       parts.push(`<div><b style="color:${r.success ? "green" : "#c00"}">${r.success ? "reached" : "NOT reached"}</b> target (${list(Array.from(this.target), 2)}) m &middot; ` +
         `${r.iterations} iterations &middot; residual ${(r.residual * 1000).toPrecision(3)} mm (${r.reason})</div><div>q = (${deg}) deg</div>` +
         "<div style='font-size:90%'>drag in the picture to move the target (in the picture's plane)</div>");
+    }
+    if (this.spec.hold) {
+      const h = this.spec.hold.p, drift = Math.hypot(v.p[0] - h[0], v.p[1] - h[1], v.p[2] - h[2]);
+      const s = this.pathSlider || this.spec.sliders.find((x) => x.path);
+      const i = this.pathIndex ?? s.start;
+      parts.push(`<div>${s.name} = ${s.values[i].toFixed(2)} rad &middot; q = (${s.path[i].map((x) => fmt((x * 180) / Math.PI, 1)).join(", ")}) deg</div>` +
+        `<div>tip drift from the held point (MuJoCo in this page): <b class="armbook-drift">${drift.toExponential(1)}</b> m</div>`);
     }
     parts.push(`<div><b>${this.spec.site === "end_effector" ? "TCP" : "Tip"}</b> (site ${this.spec.site}) in the world frame</div>` +
       `<div>position p = (<span class="tcp-p">${list(v.p, 4)}</span>) m</div>` +

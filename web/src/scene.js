@@ -3,7 +3,7 @@
 // MuJoCo free camera (lookat, distance, azimuth, elevation); a head light as in MuJoCo.
 import {
   AmbientLight, BoxGeometry, CapsuleGeometry, Color, CylinderGeometry, DirectionalLight, Matrix4, Mesh,
-  MeshLambertMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
+  MeshBasicMaterial, MeshLambertMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
 } from "three";
 
 const GEOM = { PLANE: 0, HFIELD: 1, SPHERE: 2, CAPSULE: 3, ELLIPSOID: 4, CYLINDER: 5, BOX: 6 };
@@ -23,8 +23,11 @@ function geometryFor(type, size) {
   return g;
 }
 
-function material(rgba) {
-  const m = new MeshLambertMaterial({ color: new Color().setRGB(rgba[0], rgba[1], rgba[2], SRGBColorSpace) });
+// Lit (Lambert) for the arm; flat for planes (floor, walls): a plane under a directional head
+// light has one shade anyway, and a lit full-screen plane costs most of a software-rendered frame.
+function material(rgba, flat = false) {
+  const color = new Color().setRGB(rgba[0] * (flat ? 0.92 : 1), rgba[1] * (flat ? 0.92 : 1), rgba[2] * (flat ? 0.92 : 1), SRGBColorSpace);
+  const m = flat ? new MeshBasicMaterial({ color }) : new MeshLambertMaterial({ color });
   if (rgba[3] < 1) { m.transparent = true; m.opacity = rgba[3]; m.depthWrite = false; }
   return m;
 }
@@ -39,12 +42,18 @@ export function placeMesh(mesh, pos, mat, i) {
 export class ModelScene {
   constructor(canvas, model, camera, width, height) {
     this.model = model;
-    this.renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, alpha: false });
+    this.renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, alpha: true });
     this.renderer.setPixelRatio(1);
     this.renderer.setSize(width, height, false);
+    this.canvas = canvas;
     this.scene = new Scene();
-    this.scene.background = new Color(0.93, 0.94, 0.96);
     this.scene.add(new AmbientLight(0xffffff, 1.1));
+    // The planes (floor, walls) do not move, and neither does a camera fixed in the world: they are
+    // drawn once, into the canvas's CSS background, and each frame draws only the arm on top
+    // (a full-canvas plane is most of the cost of a software-rendered frame).
+    this.backdrop = new Scene();
+    this.backdrop.background = new Color().setRGB(0.93, 0.94, 0.96, SRGBColorSpace);
+    this.staticBackdrop = camera.id === undefined || model.cam_bodyid[camera.id] === 0;
     this.cameraSpec = camera || {};
     this.camera = new PerspectiveCamera(45, width / height, 0.01, 50);
     const head = new DirectionalLight(0xffffff, 1.6);
@@ -60,9 +69,9 @@ export class ModelScene {
       if (group[i] >= VISIBLE_GROUPS || c[3] === 0) continue;
       const g = geometryFor(type[i], size.slice(3 * i, 3 * i + 3));
       if (!g) continue;
-      const mesh = new Mesh(g, material(c));
+      const mesh = new Mesh(g, material(c, type[i] === GEOM.PLANE));
       mesh.matrixAutoUpdate = false;
-      this.scene.add(mesh);
+      (type[i] === GEOM.PLANE && this.staticBackdrop ? this.backdrop : this.scene).add(mesh);
       this.geoms.push([i, mesh]);
     }
     this.sites = [];
@@ -113,6 +122,14 @@ export class ModelScene {
     const sx = data.site_xpos, sm = data.site_xmat;
     for (const [i, mesh] of this.sites) placeMesh(mesh, sx, sm, i);
     this.placeCamera(data);
+    if (this.staticBackdrop && !this.backdropDrawn) {
+      for (const [i, mesh] of this.geoms) if (mesh.parent === this.backdrop) placeMesh(mesh, gx, gm, i);
+      this.renderer.render(this.backdrop, this.camera);
+      this.canvas.style.backgroundImage = `url(${this.canvas.toDataURL("image/png")})`;
+      this.canvas.style.backgroundSize = "100% 100%";
+      this.renderer.setClearColor(0x000000, 0);
+      this.backdropDrawn = true;
+    }
     this.renderer.render(this.scene, this.camera);
   }
 
@@ -132,6 +149,7 @@ export class ModelScene {
       this.camera.position.set(l[0] - spec.distance * f[0], l[1] - spec.distance * f[1], l[2] - spec.distance * f[2]);
       this.camera.up.set(0, 0, 1);
       this.camera.lookAt(l[0], l[1], l[2]);
+      this.camera.updateMatrixWorld(true);
     }
     this.camera.updateProjectionMatrix();
   }

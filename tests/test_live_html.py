@@ -349,3 +349,30 @@ def test_demos_that_stay_pre_rendered_say_why(book):
             assert "Pre-rendered only (no live view in the book: " + PRE_RENDERED[name].split(",")[0] in text.replace("&#x27;", "'"), name
         seen |= names
     assert len(seen) >= 5, seen
+
+
+def test_live_specs_come_from_the_stored_cell_alone():
+    """A demo call with literal arguments gets a live view; one whose (needed) arguments are
+    computed in the notebook stays pre-rendered and says why; the reader's own functions
+    (fk=, projector=) do not stop a live view."""
+    from armbook.live import demo_call
+
+    def notebook(source):
+        nb = nbformat.v4.new_notebook()
+        out = nbformat.v4.new_output("display_data", data={"text/html": '<div class="armbook-scrubber">frames</div>'})
+        nb.cells.append(nbformat.v4.new_code_cell(source, outputs=[out]))
+        return nb
+
+    live = notebook("explorer = arm_explorer(keyframe='ready', opening=0.02)\nexplorer.offline('j1', [0, 1])")
+    assert attach_live(live) == 1
+    page = live.cells[0].outputs[0].data["text/html"]
+    spec = json.loads(__import__("html").unescape(re.search(r'data-spec="([^"]*)"', page).group(1)))
+    assert spec["model"] == "arm6" and [s["name"] for s in spec["sliders"]][-1] == "gripper"
+    assert spec["sliders"][-1]["value"] == 0.02 and "armbook-scrubber" in page
+    computed = notebook("explorer = arm_explorer(keyframe=KEY)")
+    assert attach_live(computed) == 0
+    assert "Pre-rendered only" in computed.cells[0].outputs[0].data["text/html"]
+    assert "keyframe" in computed.cells[0].outputs[0].data["text/html"]
+    own = notebook("demo = arm6_dh_frames(fk=my_fk)")
+    assert attach_live(own) == 1
+    assert demo_call("x = 1 +") is None and demo_call("print('no demo here')") is None

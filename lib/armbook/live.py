@@ -13,7 +13,8 @@ to the real function's signature (so the defaults are the function's own) and wr
 the scrubber, a ``<div class="armbook-live" data-spec=...>`` that the page script turns into
 the live view. The scrubber stays, folded, as the fallback where WebGL or the script is
 missing; the page says which of the two is showing. Nothing is re-executed, so the stored
-outputs do not change.
+outputs do not change. A call whose arguments are computed in the notebook (a variable, not
+a literal) cannot be reproduced that way: it stays pre-rendered, and its page says why.
 
 :data:`LIVE` lists the demos that run live; :data:`PRE_RENDERED` the ones that stay
 pre-rendered, each with the reason.
@@ -240,16 +241,19 @@ def _lazy(module: str, name: str) -> Callable:
     return get
 
 
-#: Demo function -> (where it lives, the spec builder).
+#: Demo function -> (where it lives, the spec builder, the arguments the live view does without:
+#: the reader's own functions, which change a readout in JupyterLab but not the arm).
 LIVE = {
-    "arm_explorer": (_lazy("armbook.demos.anatomy", "arm_explorer"), _explorer),
-    "arm6_dh_frames": (_lazy("armbook.demos.fk", "arm6_dh_frames"), _dh_frames),
-    "mujoco_tip_trace": (_lazy("armbook.demos.workspace", "mujoco_tip_trace"), _tip_trace),
-    "arm6_jacobian_demo": (_lazy("armbook.demos.jacobian", "arm6_jacobian_demo"), _jacobian),
-    "arm6_singularity_explorer": (_lazy("armbook.demos.singularity", "arm6_singularity_explorer"), _singularity),
-    "follow_target": (_lazy("armbook.demos.ik", "follow_target"), _follow),
-    "self_motion_explorer": (_lazy("armbook.demos.redundancy", "self_motion_explorer"), _self_motion),
+    "arm_explorer": (_lazy("armbook.demos.anatomy", "arm_explorer"), _explorer, ()),
+    "arm6_dh_frames": (_lazy("armbook.demos.fk", "arm6_dh_frames"), _dh_frames, ("fk",)),
+    "mujoco_tip_trace": (_lazy("armbook.demos.workspace", "mujoco_tip_trace"), _tip_trace, ()),
+    "arm6_jacobian_demo": (_lazy("armbook.demos.jacobian", "arm6_jacobian_demo"), _jacobian, ()),
+    "arm6_singularity_explorer": (_lazy("armbook.demos.singularity", "arm6_singularity_explorer"), _singularity, ()),
+    "follow_target": (_lazy("armbook.demos.ik", "follow_target"), _follow, ()),
+    "self_motion_explorer": (_lazy("armbook.demos.redundancy", "self_motion_explorer"), _self_motion, ("projector",)),
 }
+#: What a demo call whose arguments are computed in the notebook gets instead of a live view.
+COMPUTED_ARGUMENTS = "its arguments ({}) are computed in the notebook, and the book is built without running it"
 
 
 # --- from a stored notebook to live views ---------------------------------------------------------
@@ -340,6 +344,10 @@ def attach_live(nb) -> int:
                 out["data"]["text/html"] = prerendered_html(PRE_RENDERED[name], "".join(text))
             elif name in LIVE:
                 _, args = demo_call(cell.source)
+                computed = [k for k, v in args.items() if isinstance(v, _NotLiteral) and k not in LIVE[name][2]]
+                if computed:
+                    out["data"]["text/html"] = prerendered_html(COMPUTED_ARGUMENTS.format(", ".join(computed)), "".join(text))
+                    continue
                 out["data"]["text/html"] = live_html(LIVE[name][1](args), "".join(text))
                 count += 1
     return count

@@ -453,15 +453,15 @@ print(check_exercise_11_3(my_task, my_elbow))
 # *Many seeded tasks over the table area, planned and run on physics; the rest of the book does not
 # depend on it.*
 #
-# The block and the target are drawn uniformly over a ring around the base, 0.28 to 0.45 m from
-# the J1 axis, at most 160° round from the arm's front (beyond that lies the corner behind the arm
-# that the second failure above showed), with random yaws:
+# The block and the target are drawn uniformly over a ring around the base, at any direction the
+# arm's front can face (J1's range less a 2° margin; beyond it lies the corner behind the arm that
+# the second failure above showed), with random yaws:
 
 # %%
-from armbook.studies.ch11_pick_and_place import TABLE_RING, TABLE_TURN, run_tasks, summarise, table_tasks
+from armbook.studies.ch11_pick_and_place import TABLE_RING, run_tasks, summarise, table_tasks, table_turn
 
 runs = run_tasks(table_tasks(20, seed=0))
-print(f"ring {TABLE_RING[0]}..{TABLE_RING[1]} m, up to {math.degrees(TABLE_TURN):.0f} deg from the front")
+print(f"ring {TABLE_RING[0]}..{TABLE_RING[1]} m, up to {math.degrees(table_turn()):.0f} deg round from the front")
 for key, value in summarise(runs).items():
     print(f"  {key:<34} {value:.1f}" if isinstance(value, float) else f"  {key:<34} {value}")
 for run in runs:

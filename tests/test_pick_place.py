@@ -9,7 +9,8 @@ fail honestly, with the slip and when it happened.
 The reachable area: arm6's front branch faces -X of link1, so a block at azimuth θ (from +X)
 needs q1 = θ - π, and J1's range (±170°) leaves a 10° wedge about +X that only the back branch
 could reach, which breaks J2's limit there (tests/test_motion_plan.py checks that refusal). The
-area sampled here is every azimuth outside that wedge, with a 2° margin, read from the model.
+area sampled here is the chapter's (``table_tasks``): every azimuth outside that wedge, with a
+2° margin, J1's limit read from the model.
 """
 
 from __future__ import annotations
@@ -25,35 +26,16 @@ from armbook.grasp import BlockTask
 from armbook.models import name_to_id
 from armbook.motion_plan import PickPlacePlanner
 from armbook.physics import JOINT_SLACK, SLIP_LIMIT, Simulation, hold_interval
+from armbook.studies.ch11_pick_and_place import TABLE_RING, table_tasks, table_turn
 
 SEED = 2026
 N_RUNS = 20
-RADII = (0.28, 0.45)
-MARGIN = math.radians(2.0)
-
-
-def _j1_upper() -> float:
-    from armbook.models import load_model
-
-    model = load_model("arm6")
-    return float(model.jnt_range[name_to_id(model, "joint", "j1")][1])
-
-
-#: The half-width of the wedge about +X that J1 cannot face (rad), plus the margin.
-WEDGE = math.pi - _j1_upper() + MARGIN
-
-
-def random_xy(rng: np.random.Generator) -> tuple[float, float]:
-    """A point of the reachable table area (m): radius in RADII, azimuth outside the wedge about +X."""
-    r = rng.uniform(*RADII)
-    theta = rng.uniform(WEDGE, 2 * math.pi - WEDGE)
-    return (r * math.cos(theta), r * math.sin(theta))
+TASKS = table_tasks(N_RUNS, SEED)  # the chapter's own definition of the area (armbook.studies.ch11_pick_and_place)
 
 
 def random_task(seed: int) -> BlockTask:
-    """Seeded task number ``seed``: block and place positions in the reachable area, random yaws."""
-    rng = np.random.default_rng([SEED, seed])
-    return BlockTask(random_xy(rng), rng.uniform(-math.pi, math.pi), random_xy(rng), rng.uniform(-math.pi, math.pi))
+    """Seeded task number ``seed`` of the reachable table area."""
+    return TASKS[seed]
 
 
 @pytest.fixture(scope="module")
@@ -112,7 +94,7 @@ def test_low_friction_slips_and_says_so(arm, planner):
     held_from, held_to = hold_interval(plan)
     assert held_from <= when <= held_to
     # the first recorded frame past the limit is the one named
-    k = int(np.argmax(np.nan_to_num(result.slip) > SLIP_LIMIT))
+    k = int(np.argmax(result.slip > SLIP_LIMIT))
     assert when == pytest.approx(result.t[k], abs=0.005) and slipped == pytest.approx(1e3 * result.slip[k], abs=0.05)
     assert result.message.startswith("failed: ") and result.problems
     # and the block did not get to its target: the failure is real, not a miscount
@@ -120,13 +102,14 @@ def test_low_friction_slips_and_says_so(arm, planner):
 
 
 def test_the_sampled_area_is_what_it_says():
-    xy = np.array([random_xy(np.random.default_rng([SEED, 1000 + k])) for k in range(500)])
+    tasks = table_tasks(250, SEED + 1)
+    xy = np.array([p for task in tasks for p in (task.block_xy, task.place_xy)])
     r = np.hypot(xy[:, 0], xy[:, 1])
-    theta = np.abs(np.arctan2(xy[:, 1], xy[:, 0]))
-    assert r.min() >= RADII[0] and r.max() <= RADII[1]
-    assert theta.min() >= WEDGE - 1e-12
-    assert math.degrees(WEDGE) == pytest.approx(12.0, abs=0.01)  # J1's ±170° and the 2° margin
-    assert theta.max() > math.radians(175)  # the far side, -X, is sampled too
+    theta = np.abs(np.arctan2(xy[:, 1], xy[:, 0]))  # 0 at +X, behind the arm
+    assert r.min() >= TABLE_RING[0] and r.max() <= TABLE_RING[1]
+    assert math.degrees(table_turn()) == pytest.approx(168.0, abs=0.01)  # J1's ±170° less the 2° margin
+    assert theta.min() >= math.pi - table_turn() - 1e-12
+    assert theta.min() < math.radians(14) and theta.max() > math.radians(175)  # both edges are sampled
 
 
 def test_the_benchmark_runs(repo):

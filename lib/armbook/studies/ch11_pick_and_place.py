@@ -20,16 +20,24 @@ from armbook.physics import GRASP_SETTINGS, RunResult, Simulation, apply_grasp_s
 from armbook.redundancy import CENTRE_GAIN, joint_centring_bias, nullspace_projector
 
 
-#: The table area the chapter calls reachable: a ring around the J1 axis (m), and at most this far
-#: round from the arm's front, world -x (rad). J1 turns ±170°, so the front cannot face the last 20°
-#: behind the arm (around +x); only the "back" branch could, and it breaks J2's limit there.
+#: The table area the chapter calls reachable: a ring around the J1 axis (m), and at most
+#: :func:`table_turn` round from the arm's front (world -x). J1 turns ±170°, so the front cannot face
+#: the last 10° behind the arm (around +x); only the "back" branch could, and it breaks J2's limit there.
 TABLE_RING = (0.28, 0.45)
-TABLE_TURN = math.radians(160.0)
+#: Kept clear of J1's limit when the reachable area is sampled (rad).
+TABLE_MARGIN = math.radians(2.0)
 
 
-def table_tasks(n: int, seed: int, ring: tuple[float, float] = TABLE_RING, turn: float = TABLE_TURN) -> list[BlockTask]:
+def table_turn() -> float:
+    """How far round from the front (rad) the area reaches: J1's upper limit (read from arm6) less the margin."""
+    model = load_model("arm6")
+    return float(model.jnt_range[name_to_id(model, "joint", "j1")][1]) - TABLE_MARGIN
+
+
+def table_tasks(n: int, seed: int, ring: tuple[float, float] = TABLE_RING, turn: float | None = None) -> list[BlockTask]:
     """n seeded tasks: block and place target uniformly over the ring (r_min, r_max) m around the J1
-    axis, at most ``turn`` rad round from the arm's front; random block and place yaws."""
+    axis, at most ``turn`` rad round from the arm's front (default :func:`table_turn`); random yaws."""
+    turn = table_turn() if turn is None else turn
     rng = np.random.default_rng(seed)
     r_min, r_max = ring
     tasks = []

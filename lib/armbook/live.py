@@ -52,6 +52,7 @@ PRE_RENDERED = {
     "planar_jacobian_demo": "a plot of the planar arm and its ellipse, not a MuJoCo view",
     "sweep_explorer": "plots of a numeric sweep (ε, λ), not a MuJoCo view",
     "solution_browser": "it steps through the analytic IK solutions, and the analytic solver is not ported to the browser",
+    "pick_place_panel": "a pick and place planned and run on physics in Python; the frames replay the recorded run",
 }
 
 #: The page script, once per page: if the page has a live view, load the models, then the bundle.

@@ -72,6 +72,7 @@ class SliderRow:
     median: float = math.nan
     p95: float = math.nan
     note: str = ""
+    goal: bool = True  # held to the slider goal (False: a control that re-plans by design)
 
 
 def _values(control, n: int, rng: np.random.Generator) -> np.ndarray:
@@ -98,6 +99,7 @@ def chapter_demos(smoke: bool) -> list[tuple[str, str, str, Callable]]:
     from armbook.demos.singularity import sweep_explorer
     from armbook.studies.ch07_singularities import SWEEP_LAMBDA
     from armbook.demos.workspace import annulus_explorer
+    from armbook.demos.pick_place import pick_place_panel
 
     n_free, n_confirm = (33_000, 30_000) if smoke else (3_300_000, 3_000_000)
 
@@ -131,23 +133,37 @@ def chapter_demos(smoke: bool) -> list[tuple[str, str, str, Callable]]:
         ("08 inverse kinematics", "`ik.follow_target(start=(-0.35, 0.15, 0.30))`", "x",
          lambda: follow_target(start=(-0.35, 0.15, 0.30))),
         ("09 redundancy", "`redundancy.self_motion_explorer()`", "s", self_motion_explorer),
+        ("11 pick and place", "`pick_place.pick_place_panel()`", "t", pick_place_panel),
     ]
 
 
+def replan_demos() -> list[tuple[str, str, str, Callable]]:
+    """Controls timed and listed but not held to the slider goal: each move re-plans by design."""
+    from armbook.demos.pick_place import pick_place_panel
+
+    return [("11 pick and place (re-plan)", "`pick_place.pick_place_panel()`", "block x", pick_place_panel)]
+
+
+#: Moves of a re-planning control (each takes about half a second).
+REPLAN_MOVES = 5
+
+
 NO_DEMO = [("00 index", "front page"), ("10 troubleshooting", "static figures only"),
-           ("11 concept map", "static figures only")]
+           ("12 concept map", "static figures only")]
 
 
 def interaction_benchmark(n_moves: int, smoke: bool) -> list[SliderRow]:
     rows = []
-    for chapter, builder, control, build in chapter_demos(smoke):
-        row = SliderRow(chapter, builder, control)
+    demos = [(d, n_moves, True) for d in chapter_demos(smoke)] + [(d, min(n_moves, REPLAN_MOVES), False)
+                                                                  for d in replan_demos()]
+    for (chapter, builder, control, build), n, goal in demos:
+        row = SliderRow(chapter, builder, control, goal=goal)
         try:
             demo = build()
             c = demo.controls[control]
             rng = np.random.default_rng(3)
-            _timing.set_times_ms(c, _values(c, 3, rng))  # warm-up
-            times = _timing.set_times_ms(c, _values(c, n_moves, rng))
+            _timing.set_times_ms(c, _values(c, 3 if goal else 1, rng))  # warm-up
+            times = _timing.set_times_ms(c, _values(c, n, rng))
             row.n, (row.median, row.p95) = len(times), _timing.median_p95(times)
             view = getattr(demo, "view", None)
             if view is not None and hasattr(view, "close"):

@@ -194,7 +194,7 @@ def more_goal_rows(run: Run) -> list[tuple[str, str, bool | None]]:
                      ratio >= ANALYTIC_FACTOR and run.batch.success == run.batch.n))
     else:
         rows.append((goal, "not run" if run.batch is None else "no iterative peer ran in pose mode", None))
-    timed = [r for r in run.slider_rows if not r.note]
+    timed = [r for r in run.slider_rows if not r.note and r.goal]
     if timed:
         worst = max(timed, key=lambda r: r.median)
         fast = sum(r.median <= SLIDER_MS for r in timed)
@@ -329,7 +329,8 @@ def render(run: Run) -> str:
          f"Each demo is built by its builder (as the notebook does), given 3 untimed moves, then {run.moves} timed "
          "moves of the listed control to seeded random values across its range (log-uniform for a log slider). A "
          "move is setting the control's value, which runs its observers in the kernel (kinematics, render, plots, "
-         "readouts), not the browser's repaint.", "",
+         "readouts), not the browser's repaint. A \"(re-plan)\" row times a control that plans and simulates a "
+         "whole task on each move by design (at most 5 moves); it is listed, not held to the slider goal.", "",
          *slider_lines(run.slider_rows), "",
          "## The book's execution time", "",
          f"Measured: {run.book_what}; each notebook executed top to bottom in a fresh python3 kernel by nbconvert's "

@@ -21,7 +21,8 @@ FULL, DEFAULT = "armbook iterative, α = 1", "armbook iterative, α = 0.5 (defau
 ARMBOOK_ROWS = [(FULL, "position"), (FULL, "pose"), (DEFAULT, "position"), (DEFAULT, "pose"), ("armbook analytic", "pose")]
 IK_ROWS = ARMBOOK_ROWS + [(peer, mode) for peer in PEERS for mode in ("position", "pose")]
 CHAPTERS = ["01 anatomy", "02 pose and frames", "03 forward kinematics", "04 workspace", "05 workspace (6-axis)",
-            "06 Jacobian", "07 singularities", "08 inverse kinematics", "09 redundancy"]
+            "06 Jacobian", "07 singularities", "08 inverse kinematics", "09 redundancy",
+            "11 pick and place", "11 pick and place (re-plan)"]
 NUMBER = r"\d+(?:,\d{3})*(?:\.\d+)?"
 
 

@@ -9,12 +9,19 @@ figure into the same ``ipywidgets.Image``.
 
 from __future__ import annotations
 
+import contextlib
 import io
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.axis import Axis
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+from matplotlib.spines import Spine
+from matplotlib.transforms import Bbox
 from matplotlib.text import Text
 from PIL import Image as PILImage
 
@@ -49,6 +56,11 @@ class FigureView:
         width, height = (int(round(s * dpi)) for s in figsize)
         self.image = widgets.Image(format="png", width=width, height=height)
         self._laid_out = False
+        self._layer: list = []  # the artists a slider moves, and those drawn over them (see set_moving)
+        self._moving: list = []
+        self._covering: list = []
+        self._background = None  # the pixels of everything else, once drawn (see render)
+        self._static_key = None
 
     def freeze_layout(self) -> None:
         """Keep the axes where the first layout put them.
@@ -62,22 +74,187 @@ class FigureView:
             self.canvas.draw()
             self.figure.set_layout_engine("none")
 
+    def _lay_out(self) -> None:
+        if not self._laid_out:
+            with self._all_drawn():  # the layout makes room for the moving titles and legends too
+                self.freeze_layout()
+            self._laid_out = True
+
     def png(self) -> bytes:
-        """The figure as PNG bytes, as it is now.
+        """The whole figure as PNG bytes, as it is now, for a still picture.
 
         The picture is reduced to a 64-colour palette (see :func:`palette_png`).
         """
-        if not self._laid_out:
-            self.freeze_layout()
-            self._laid_out = True
-        return palette_png(self.canvas)
+        self._lay_out()
+        with self._all_drawn():
+            return palette_png(self.canvas)
 
-    def refresh(self) -> None:
-        """Redraw the (already changed) figure into :attr:`image`."""
-        self.image.value = self.png()
+    # --- blitting: redraw only what moves ----------------------------------------------------------
 
-    def _repr_png_(self) -> bytes:
-        return self.png()
+    def set_moving(self, *artists) -> None:
+        """Declare the artists that the sliders move; :meth:`refresh` then redraws only those.
+
+        The rest of the figure (axes, ticks, labels, fixed curves) is drawn once and kept as
+        pixels, the *background*; a refresh copies it back and draws the moving artists over it
+        (blitting). Whatever an axes draws over its first moving artist (spines, a legend, a
+        title, ...) is kept twice, once without and once with those *covering* artists: where a
+        moving artist comes near a covering one, the picture starts from the background without
+        them and draws them again, in matplotlib's own order, so that each picture is pixel for
+        pixel the full drawing. The axes must not overlap each other.
+        """
+        moving = set(artists)
+        self._layer = []  # the moving and the covering artists, in drawing order
+        for ax in self.figure.axes:  # in the figure's drawing order, and within an axes in its own
+            children = _drawn_children(ax)
+            first = next((k for k, a in enumerate(children) if a in moving), None)
+            if first is not None:
+                self._layer += children[first:]
+        if self._layer:  # figure-level texts and legends are drawn over every axes
+            self._layer += [a for a in self.figure.get_children() if a not in self.figure.axes
+                            and a is not self.figure.patch]
+        self._moving = [a for a in self._layer if a in moving]
+        self._covering = [a for a in self._layer if a not in moving]
+        for artist in self._layer:
+            artist.set_animated(True)  # matplotlib's full draw leaves them out: that draws the background
+        self.invalidate()
+
+    def invalidate(self) -> None:
+        """Something outside the moving artists changed: the next refresh draws the background again."""
+        self._background = None
+
+    def render(self, full: bool = False) -> None:
+        """Bring the canvas's pixels up to date: blitted if moving artists are declared, else (or
+        with ``full``) one full drawing of the figure."""
+        self._lay_out()
+        if full or not self._layer:
+            with self._all_drawn():
+                self.canvas.draw()
+            return
+        renderer = self.canvas.get_renderer()
+        if self._background is None:
+            self.canvas.draw()
+            bare = self.canvas.copy_from_bbox(self.figure.bbox)
+            self._draw(self._covering)
+            covered = self.canvas.copy_from_bbox(self.figure.bbox)
+            self._background = bare, covered, {a: _footprint(a, renderer) for a in self._covering}
+        bare, covered, covering_boxes = self._background
+        near = _near(_footprints(self._moving, renderer), covering_boxes)
+        self.canvas.restore_region(covered)
+        height = self.canvas.get_width_height()[1]
+        for box in (box for artist in near for box in covering_boxes[artist]):  # take them away again
+            (x0, y0), (x1, y1) = box.get_points()  # Agg counts these rows from the top
+            self.canvas.restore_region(bare, bbox=(x0, height - y1, x1, height - y0), xy=(0, 0))
+        self._draw([a for a in self._layer if a in near or a not in covering_boxes])
+
+    def _draw(self, artists) -> None:
+        for artist in artists:
+            if artist.get_visible():
+                self.figure.draw_artist(artist)
+
+    def refresh(self, static=None) -> None:
+        """Redraw the (already changed) figure into :attr:`image`.
+
+        ``static``: anything that names the state of the non-moving part (e.g. the link
+        lengths that size a drawn annulus); when it changes, the background is drawn again.
+        """
+        if static != self._static_key:
+            self._static_key = static
+            self.invalidate()
+        self.render()
+        self.image.value = fast_png(self.canvas)
+
+    @contextlib.contextmanager
+    def _all_drawn(self):
+        """A context in which a full draw includes the moving artists too."""
+        for artist in self._layer:
+            artist.set_animated(False)
+        try:
+            yield
+        finally:
+            for artist in self._layer:
+                artist.set_animated(True)
+            self.invalidate()  # the canvas no longer holds the background alone
+
+
+def _drawn_children(ax) -> list:
+    """What ``ax.draw`` draws after its background patch, in its order (matplotlib's rules)."""
+    children = [a for a in ax.get_children() if a is not ax.patch]
+    if not (ax.axison and ax.get_frame_on()):
+        children = [a for a in children if a not in ax.spines.values()]
+    if not ax.axison:
+        children = [a for a in children if a not in (ax.xaxis, ax.yaxis)]
+    return sorted(children, key=lambda a: a.get_zorder())
+
+
+#: How far (px) matplotlib may move a path to snap it to pixel centres.
+SNAP = 0.5
+
+
+def _footprint(artist, renderer) -> list:
+    """Whole-pixel boxes that hold every pixel ``artist`` draws: its geometry, padded for its
+    stroke and for snapping, rounded out to whole pixels (which holds the antialiased edge); one
+    box per segment and marker of a short line, else its extent; the whole figure for an artist
+    that may draw anywhere (an axis: its ticks and grid lines) or cannot say where."""
+    if not artist.get_visible() or (isinstance(artist, Text) and not artist.get_text()):
+        return []
+    px = renderer.dpi / 72.0
+    if isinstance(artist, Line2D):
+        return _line_footprint(artist, px)
+    if isinstance(artist, Axis):
+        return [artist.figure.bbox]
+    try:
+        if isinstance(artist, Spine):  # its own extent makes room for the ticks, which the axis draws
+            box = Patch.get_window_extent(artist, renderer)
+        else:
+            box = artist.get_window_extent(renderer)
+    except Exception:  # an artist that cannot say where it draws
+        return [artist.figure.bbox]
+    if isinstance(artist, Text):  # Agg places text at whole pixels, one row lower
+        return _pixel_boxes(box.get_points(), 1.5)
+    stroke = artist.get_frame() if isinstance(artist, Legend) else artist
+    width = np.max(np.atleast_1d(getattr(stroke, "get_linewidth", lambda: 0.0)()), initial=0.0)
+    return _pixel_boxes(box.get_points(), SNAP + 0.75 * float(width) * px)
+
+
+def _line_footprint(line: Line2D, px: float) -> list:
+    xy = line.get_transform().transform(np.asarray(line.get_xydata(), float))
+    xy = xy[np.all(np.isfinite(xy), axis=1)]
+    stroke = 0.75 * line.get_linewidth() * px  # a projecting cap reaches lw/2 * sqrt(2) along x or y
+    mark = 0.5 * (line.get_markersize() + line.get_markeredgewidth()) * px if line.get_marker() not in (None, "None", "", " ") else 0.0
+    pad = SNAP + max(stroke, mark)
+    if len(xy) < 2 or len(xy) > 64 or line.get_linestyle() in ("None", "", " "):
+        points = [xy[k:k + 1] for k in range(len(xy))] if len(xy) <= 64 else [xy]
+    else:
+        points = [xy[k:k + 2] for k in range(len(xy) - 1)]
+    return [box for p in points for box in _pixel_boxes(np.array([p.min(axis=0), p.max(axis=0)]), pad)]
+
+
+def _pixel_boxes(points: np.ndarray, pad: float) -> list:
+    """[the box of ``points`` (2 x 2: corners) padded by ``pad`` and rounded out to whole pixels]"""
+    if not np.all(np.isfinite(points)):
+        return []  # nothing to draw
+    return [Bbox([np.floor(points[0] - pad), np.ceil(points[1] + pad)])]
+
+
+def _footprints(artists, renderer) -> list:
+    return [box for artist in artists for box in _footprint(artist, renderer)]
+
+
+def _near(moving_boxes: list, covering: dict) -> set:
+    """The covering artists that must be drawn again: those that meet a moving artist, and then
+    those that meet one of them (taking one away takes away what lies in its boxes)."""
+    near, region = set(), list(moving_boxes)
+    while True:
+        new = {a for a, boxes in covering.items() if a not in near and _meet(boxes, region)}
+        if not new:
+            return near
+        near |= new
+        region = [box for a in new for box in covering[a]]
+
+
+def _meet(a: list, b: list) -> bool:
+    """Whether two lists of whole-pixel boxes share a pixel (boxes that only touch do not)."""
+    return any(x.x0 < y.x1 and y.x0 < x.x1 and x.y0 < y.y1 and y.y0 < x.y1 for x in a for y in b)
 
 
 def xz_plane_axes(ax, limit: float, grid: bool = True) -> None:
@@ -101,6 +278,19 @@ def palette_png(canvas: FigureCanvasAgg, colors: int = 64) -> bytes:
     rgb = PILImage.fromarray(np.asarray(canvas.buffer_rgba())[:, :, :3])
     buf = io.BytesIO()
     rgb.quantize(colors=colors).save(buf, format="PNG", optimize=True)
+    return buf.getvalue()
+
+
+def fast_png(canvas: FigureCanvasAgg, colors: int = 64) -> bytes:
+    """The canvas's current pixels (not drawn again) as a ``colors``-colour palette PNG, fast.
+
+    For the frames of a moving figure: the fast octree palette and zlib's default level take
+    about 4 ms where :func:`palette_png`'s median cut and exhaustive compression take about 20;
+    the pictures look the same and are about a tenth larger.
+    """
+    rgb = PILImage.fromarray(np.asarray(canvas.buffer_rgba())[:, :, :3])
+    buf = io.BytesIO()
+    rgb.quantize(colors=colors, method=PILImage.Quantize.FASTOCTREE).save(buf, format="PNG")
     return buf.getvalue()
 
 

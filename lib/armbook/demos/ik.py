@@ -44,6 +44,7 @@ class ConvergencePlot:
         ax.grid(True, which="major", lw=0.3)
         (self.line,) = ax.plot([], [], "-o", ms=2.5, lw=1.2, color="tab:blue")
         self.title = ax.set_title("", fontsize=9)
+        self.view.set_moving(self.line, self.title)
 
     def draw(self, result: IKResult) -> None:
         h = np.maximum(result.history, 1e-7)
@@ -95,7 +96,9 @@ def follow_target(start=(-0.35, 0.15, 0.30), *, keyframe: str = "ik_start", lam:
         s.observe(resolve, names="value")
     resolve()
     box = widgets.VBox([widgets.HBox([view.image, plot.view.image]), widgets.HBox(list(controls.values())), readout])
-    return Demo(box, images=[view.image, plot.view.image], controls=controls, caption=readout)
+    demo = Demo(box, images=[view.image, plot.view.image], controls=controls, caption=readout)
+    demo.view, demo.plot = view, plot  # for tests and benchmarks
+    return demo
 
 
 def solution_browser(T_world_tcp, *, camera: str | FreeCamera = CAMERA) -> Demo:

@@ -78,8 +78,10 @@ class PathPlots:
         axes[0].legend(fontsize=6, ncol=6, loc="upper center", bbox_to_anchor=(0.5, 1.45), frameon=False)
         axes[3].set_xlabel("t [s]", fontsize=8)
         self.cursors = [ax.axvline(0.0, color="0.3", lw=0.9, ls="--") for ax in axes]
+        self.view.set_moving(*self.cursors)  # the curves change only with a new plan
 
     def show_path(self, profile: PathProfile | None) -> None:
+        self.view.invalidate()
         if profile is None:
             for line in (*self.joints, self.speed, self.sigma, self.margin):
                 line.set_data([], [])
@@ -209,6 +211,7 @@ class PickPlacePanel:
                             widgets.HBox([self.time, self.play]), self.readout, self.verdict])
         demo = Demo(box, images=[self.view.image, self.plots.view.image], controls={**self.controls, "t": self.time},
                     caption=self.readout)
+        demo.view, demo.panel = self.view, self  # for tests and benchmarks
         if self.result is not None:
             demo.offline("t", np.round(np.linspace(0.0, self.time.max, frames), 1), title="The recorded run: drag through time")
         return demo

@@ -211,6 +211,7 @@ class SelfMotionPlot:
         bx.grid(True, which="major", lw=0.3)
         bx.legend(fontsize=7, loc="center left")
         bx.set_title(f"step h = {corrected.h:g} rad", fontsize=9)
+        self.view.set_moving(self.arm, self.pure_tip, self.dot_c, self.dot_p, self.cursor)
 
     def draw(self, q: np.ndarray, s: float, drift_c: float, q_pure: np.ndarray | None, drift_p: float | None) -> None:
         p = self.motion.chain_points(q)
@@ -276,4 +277,6 @@ def self_motion_explorer(keyframe: str = "folded", direction=SELF_MOTION_DIRECTI
     ends = (f"<div style='font-size:85%'>path ends: s = {corrected.s[0]:.2f} rad ({corrected.stops[0]}), "
             f"s = {corrected.s[-1]:.2f} rad ({corrected.stops[1]})</div>")
     box = widgets.VBox([widgets.HBox([view.image, plot.view.image]), slider, readout, widgets.HTML(ends)])
-    return Demo(box, images=[view.image, plot.view.image], controls={"s": slider}, caption=readout)
+    demo = Demo(box, images=[view.image, plot.view.image], controls={"s": slider}, caption=readout)
+    demo.view, demo.plot = view, plot  # for tests and benchmarks
+    return demo

@@ -98,6 +98,7 @@ class SweepCurves:
         self.lam = None
         self.set_lambda(lam, refresh=False)
         self.view.freeze_layout()
+        self.view.set_moving(self.now_pinv, self.now_dls, self.title)  # the DLS curves move with λ only
 
     def dls_norms(self, lam: float) -> np.ndarray:
         """Measured ‖Δq_DLS‖ (rad) over the ε grid for damping λ."""
@@ -112,14 +113,14 @@ class SweepCurves:
         sigma_star, peak = dls_gain_max(self.lam, float(np.linalg.norm(self.dx)))
         self.peak.set_data([sigma_star], [peak])
         if refresh:
-            self.view.refresh()
+            self.view.refresh(static=self.lam)
 
     def mark(self, sigma: float, dq_pinv: float, dq_dls: float, eps: float) -> None:
         """Move the two markers to the current configuration and redraw."""
         self.now_pinv.set_data([sigma], [dq_pinv])
         self.now_dls.set_data([sigma], [dq_dls])
         self.title.set_text(f"ε = {eps:.3g} rad, λ = {self.lam:.3f} m/rad")
-        self.view.refresh()
+        self.view.refresh(static=self.lam)
 
 
 def sweep_explorer(eps: float = 0.01, lam: float = SWEEP_LAMBDA, n_grid: int = 200) -> Demo:
@@ -225,6 +226,7 @@ class SigmaPlot:
         self.title = ax.set_title("σ_min = 0", fontsize=9)  # placeholder, so that the frozen layout leaves room
         ax.legend(loc="lower left", fontsize=6.5, ncol=3)
         self.view.freeze_layout()
+        self.view.set_moving(self.cursor, self.dots, self.title)
 
     def mark(self, offset_deg: float, sigma: np.ndarray, title: str) -> None:
         self.cursor.set_xdata([offset_deg, offset_deg])

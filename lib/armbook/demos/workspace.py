@@ -36,6 +36,7 @@ class AnnulusPlot:
         ax.plot([0], [0], "ks", ms=6)
         self.title = ax.set_title("")
         ax.legend(loc="lower left", fontsize=7)
+        self.view.set_moving(self.arm_a, self.arm_b, self.point, self.title)  # the annulus moves with L1, L2 only
 
     def draw(self, L1: float, L2: float, p) -> str:
         """Redraw for link lengths L1, L2 and test point p = (x, z); return the verdict text."""
@@ -54,7 +55,7 @@ class AnnulusPlot:
         verdict = "reachable" if report.reachable else "unreachable"
         self.title.set_text(f"({p[0]:.2f}, {p[1]:.2f}) {verdict}")
         self.title.set_color(REACHABLE if report.reachable else UNREACHABLE)
-        self.view.refresh()
+        self.view.refresh(static=(L1, L2))
         return f"{verdict}: {report.reason}"
 
 
@@ -77,7 +78,9 @@ def annulus_explorer(L1: float = 0.3, L2: float = 0.25, point=(0.4, 0.2)) -> Dem
         s.observe(redraw, names="value")
     redraw()
     box = widgets.HBox([plot.view.image, widgets.VBox([*controls.values(), readout])])
-    return Demo(box, images=[plot.view.image], controls=controls, caption=readout)
+    demo = Demo(box, images=[plot.view.image], controls=controls, caption=readout)
+    demo.plot = plot  # for tests
+    return demo
 
 
 class TipTrace:

@@ -9,7 +9,6 @@ only re-histograms and redraws them in place when a control moves.
 
 from __future__ import annotations
 
-import io
 
 import ipywidgets as widgets
 import mujoco
@@ -17,7 +16,6 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Patch
-from PIL import Image as PILImage
 
 from armbook.arm import ArmState
 from armbook.errors import InputValueError
@@ -210,8 +208,8 @@ class SliceExplorer:
     """One slice plot (density or compare map) and the real arm in the pose that reaches farthest in the slice.
 
     The axes, ticks and labels are drawn once per plane and kept as a background; a move only
-    restores it, draws the image, circle, markers and title on top (blitting) and encodes the
-    PNG into the same :class:`~armbook.plots.FigureView` image widget.
+    draws the image, circle, markers and title again (blitting, :meth:`~armbook.plots.FigureView.set_moving`)
+    into the same :class:`~armbook.plots.FigureView` image widget.
     """
 
     MODES = ("with limits", "no limits", "compare")
@@ -249,10 +247,7 @@ class SliceExplorer:
         self.compare_norm = BoundaryNorm(np.arange(-0.5, 5.5), self.compare_cmap.N)
         self.density_norm = LogNorm(**DENSITY_NORM)
         self.state = {"plane": ("x", "z"), "value": 0.0, "half_width": self.half_width, "target": None}
-        self._animated = [self.image, self.circle, self.floor, self.shoulder, self.star, *ax.spines.values(),
-                          self.title]
-        self._background = None
-        self._background_plane = None
+        self.view.set_moving(self.image, self.circle, self.shoulder, self.star, self.title)
 
     def _grid(self, name: str, plane, value: float) -> tuple[DensityGrid, np.ndarray, np.ndarray]:
         """The slab's histogram, and the indices and positions of the points in the slab."""
@@ -260,26 +255,6 @@ class SliceExplorer:
         index, points = self.slabs[name, normal].slab(value, self.half_width)
         grid = density_grid(points, plane, BINS, WINDOWS[plane])
         return grid, index, points
-
-    def _refresh(self, plane) -> None:
-        """Blit: the static background once per plane, then the changing artists, into the image widget."""
-        canvas, figure = self.view.canvas, self.view.figure
-        if self._background is None or self._background_plane != plane:
-            for artist in self._animated:
-                artist.set_visible(False)
-            canvas.draw()
-            self._background, self._background_plane = canvas.copy_from_bbox(figure.bbox), plane
-            for artist in self._animated:
-                artist.set_visible(True)
-        canvas.restore_region(self._background)
-        for artist in self._animated:
-            if artist is self.floor and plane != ("x", "z"):
-                continue
-            self.view.ax.draw_artist(artist)
-        rgb = PILImage.fromarray(np.asarray(canvas.buffer_rgba())[:, :, :3])
-        buf = io.BytesIO()
-        rgb.quantize(colors=64).save(buf, format="PNG", optimize=True)
-        self.view.image.value = buf.getvalue()
 
     def draw(self, plane: tuple[str, str], value: float, mode: str) -> str:
         """Redraw for a slice of ``plane`` at ``value`` (m) in ``mode``; return the readout text."""
@@ -317,6 +292,7 @@ class SliceExplorer:
         self.circle.set_radius(cut)
         self.shoulder.set_data([self.centre[a]], [self.centre[b]])
         self.title.set_text(f"{mode}: {_slice_title(plane, value, self.half_width)}")
+        self.floor.set_visible(plane == ("x", "z"))
 
         # The in-limit pose reaching farthest from the shoulder inside this slice.
         self.state.update(plane=plane, value=value, target=None)
@@ -332,7 +308,7 @@ class SliceExplorer:
             self.star.set_data([], [])
             self.pose = None
             reach = "; the real arm does not reach this slice"
-        self._refresh(plane)
+        self.view.refresh(static=plane)  # the axes, ticks and labels change with the plane only
         return summary + reach
 
 

@@ -257,6 +257,15 @@ def add_line(scene: mujoco.MjvScene, p_from, p_to, radius: float, rgba) -> None:
     _add_connector(scene, mujoco.mjtGeom.mjGEOM_CAPSULE, p_from, p_to, radius, rgba)
 
 
+def add_polyline(scene: mujoco.MjvScene, points, width_px: float, rgba) -> None:
+    """Add a polyline through ``points`` (N x 3, world, m) drawn as flat lines ``width_px`` pixels wide.
+
+    For long paths: a hundred capsules cost a software renderer about 20 ms a frame, lines almost nothing.
+    """
+    for a, b in zip(points, points[1:]):
+        _add_connector(scene, mujoco.mjtGeom.mjGEOM_LINE, a, b, width_px, rgba)
+
+
 # --- the no-GL fallback -------------------------------------------------------------------
 
 

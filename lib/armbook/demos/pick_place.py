@@ -25,12 +25,14 @@ from armbook.motion_plan import PathProfile, PickPlacePlanner, Plan, path_profil
 from armbook.physics import RECORD_RATE, RunResult, Simulation
 from armbook.plots import FigureView
 from armbook.sliders import value_slider
-from armbook.view import FreeCamera, MujocoView, add_line, add_sphere
+from armbook.view import FreeCamera, MujocoView, add_polyline, add_sphere
 
 #: A view from the front left, above the table, that frames the arm's reach on the table.
 CAMERA = FreeCamera(lookat=(-0.15, 0.0, 0.15), distance=1.3, azimuth=65.0, elevation=-30.0)
 TARGET_RGBA = (0.1, 0.75, 0.2, 0.45)
 PATH_RGBA = (1.0, 0.55, 0.0, 0.9)
+#: Width of the drawn tool path (screen pixels).
+PATH_WIDTH_PX = 2.0
 #: Largest distance (m) of the drawn tool path from the planned one (the polyline is thinned to it).
 PATH_TOLERANCE = 0.0005
 JOINT_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
@@ -201,8 +203,7 @@ class PickPlacePanel:
     def _markers(self, scene: mujoco.MjvScene) -> None:
         task = self.task()
         add_sphere(scene, task.place_centre, 0.012, TARGET_RGBA)
-        for a, b in zip(self.tool_path, self.tool_path[1:]):
-            add_line(scene, a, b, 0.0025, PATH_RGBA)
+        add_polyline(scene, self.tool_path, PATH_WIDTH_PX, PATH_RGBA)
 
     def demo(self, frames: int = 30) -> Demo:
         box = widgets.VBox([widgets.HBox([self.view.image, self.plots.view.image]),

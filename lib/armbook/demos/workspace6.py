@@ -247,6 +247,10 @@ class SliceExplorer:
         self.compare_norm = BoundaryNorm(np.arange(-0.5, 5.5), self.compare_cmap.N)
         self.density_norm = LogNorm(**DENSITY_NORM)
         self.state = {"plane": ("x", "z"), "value": 0.0, "half_width": self.half_width, "target": None}
+        # The ticks point outwards and there is no grid, so the axes can be drawn below the map and
+        # stay in the background: only the map and what lies on it are drawn again per move.
+        ax.set_axisbelow(True)
+        self.image.set_zorder(0.75)
         self.view.set_moving(self.image, self.circle, self.shoulder, self.star, self.title)
 
     def _grid(self, name: str, plane, value: float) -> tuple[DensityGrid, np.ndarray, np.ndarray]:

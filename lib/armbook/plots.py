@@ -102,6 +102,8 @@ class FigureView:
         them and draws them again, in matplotlib's own order, so that each picture is pixel for
         pixel the full drawing. The axes must not overlap each other.
         """
+        for artist in self._layer:  # a second call starts afresh
+            artist.set_animated(False)
         moving = set(artists)
         self._layer = []  # the moving and the covering artists, in drawing order
         for ax in self.figure.axes:  # in the figure's drawing order, and within an axes in its own
@@ -140,10 +142,11 @@ class FigureView:
         bare, covered, covering_boxes = self._background
         near = _near(_footprints(self._moving, renderer), covering_boxes)
         self.canvas.restore_region(covered)
-        height = self.canvas.get_width_height()[1]
+        width, height = self.canvas.get_width_height()
         for box in (box for artist in near for box in covering_boxes[artist]):  # take them away again
-            (x0, y0), (x1, y1) = box.get_points()  # Agg counts these rows from the top
-            self.canvas.restore_region(bare, bbox=(x0, height - y1, x1, height - y0), xy=(0, 0))
+            (x0, y0), (x1, y1) = np.clip(box.get_points(), 0, (width, height))
+            if x0 < x1 and y0 < y1:  # Agg counts the rows from the top
+                self.canvas.restore_region(bare, bbox=(x0, height - y1, x1, height - y0), xy=(0, 0))
         self._draw([a for a in self._layer if a in near or a not in covering_boxes])
 
     def _draw(self, artists) -> None:

@@ -49,6 +49,15 @@ def test_blitting_redraws_only_the_moving_artists_and_matches_a_full_draw():
         title.set_text(f"({x:.2f}, {y:.2f})")
         view.refresh()
         assert_blit_is_full_draw(view, f"dot at ({x}, {y})")
+    (arm,) = ax.plot([], [], "-o", lw=3, ms=5)  # a moving polyline too, and random places
+    view.set_moving(arm, dot, title)
+    rng = np.random.default_rng(11)
+    for k in range(40):
+        arm.set_data(*rng.uniform(-0.1, 1.1, (2, 3)))
+        dot.set_data(*rng.uniform(-0.05, 1.05, (2, 1)))
+        view.refresh()
+        if k % 2:  # every other picture starts from the kept background
+            assert_blit_is_full_draw(view, f"random move {k}")
     png = bytes(view.image.value)
     assert png.startswith(b"\x89PNG")
     ax.add_patch(Circle((0.5, 0.5), 0.3, alpha=0.3))  # a change outside the moving artists

@@ -291,9 +291,9 @@ def fast_png(canvas: FigureCanvasAgg, colors: int = 64) -> bytes:
     about 4 ms where :func:`palette_png`'s median cut and exhaustive compression take about 20;
     the pictures look the same and are about a tenth larger.
     """
-    rgb = PILImage.fromarray(np.asarray(canvas.buffer_rgba())[:, :, :3])
+    rgba = PILImage.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
     buf = io.BytesIO()
-    rgb.quantize(colors=colors, method=PILImage.Quantize.FASTOCTREE).save(buf, format="PNG")
+    rgba.convert("RGB").quantize(colors=colors, method=PILImage.Quantize.FASTOCTREE).save(buf, format="PNG")
     return buf.getvalue()
 
 

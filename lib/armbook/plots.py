@@ -4,7 +4,10 @@ The inline backend cannot redraw a figure that is already shown, and rebuilding 
 every slider move is slow and flickers. A :class:`FigureView` owns one matplotlib
 ``Figure`` (not a pyplot one, so nothing is shown twice); callers change its artists with
 ``set_data`` and friends and call :meth:`FigureView.refresh`, which re-renders the same
-figure into the same ``ipywidgets.Image``.
+figure into the same ``ipywidgets.Image``. A figure whose sliders move only a few artists
+declares them with :meth:`FigureView.set_moving`: a refresh then draws only those over a kept
+background (blitting), each picture still pixel for pixel the full drawing
+(``tests/demos/test_demo_blitting.py`` checks it for every demo that blits).
 """
 
 from __future__ import annotations

@@ -95,3 +95,30 @@ def test_into_range_takes_the_same_alias_as_the_full_search():
         Q[::7] = np.where(rng.random((len(Q[::7]), 6)) < 0.5, space.upper + 1e-13, space.lower - 1e-13)
         np.testing.assert_array_equal(space.into_range(Q), full_search(Q))
         np.testing.assert_array_equal(space.into_range(Q[3]), full_search(Q[3]))
+
+
+def test_broadcast_fk_matches_fk_batch():
+    from armbook.fk_batch import _fk_broadcast
+
+    rng = np.random.default_rng(17)
+    shapes = [(40, 2, 1, 1), (40, 2, 2, 1), (40, 2, 2, 1), (40, 2, 2, 2), (40, 2, 2, 2), (40, 2, 2, 2)]
+    q = [rng.uniform(-4.0, 4.0, s) for s in shapes]
+    p, R = _fk_broadcast(CHAIN, q)
+    Q = np.stack([np.broadcast_to(v, shapes[-1]) for v in q], axis=-1).reshape(-1, 6)
+    p_ref, R_ref = CHAIN.fk_batch(Q, check_limits=False, with_rotation=True)
+    np.testing.assert_array_equal(p.reshape(3, -1).T, p_ref)
+    np.testing.assert_array_equal(np.moveaxis(R.reshape(3, 3, -1), 2, 0), R_ref)
+
+
+def test_one_joint_into_range_takes_the_same_alias_as_the_joint_space():
+    from armbook.ik_analytic_batch import _into_range
+
+    space = IK.space
+    rng = np.random.default_rng(18)
+    Q = rng.uniform(-3 * np.pi, 3 * np.pi, (3000, 6))
+    Q[::5] = np.where(rng.random((len(Q[::5]), 6)) < 0.5, space.upper + 1e-13, space.lower - 1e-13)
+    Q[1::5] = np.where(rng.random((len(Q[1::5]), 6)) < 0.5, np.pi, -np.pi)
+    expected = space.into_range(Q)
+    for k in range(6):
+        got = _into_range(Q[:, k].reshape(100, 30), space.lower[k], space.upper[k]).ravel()
+        np.testing.assert_allclose(got, expected[:, k], rtol=0, atol=1e-15)

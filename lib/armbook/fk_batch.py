@@ -129,3 +129,92 @@ def _times_axis_rotation(R, axis: np.ndarray, theta: np.ndarray, N: int) -> np.n
     if R is None:
         return R_joint
     return np.einsum("ijn,jkn->ikn", R, R_joint)
+
+
+def _fk_broadcast(chain, q):
+    """fk_batch's recursion for joint values that broadcast against each other, component first.
+
+    ``q`` holds one array per joint; their shapes broadcast to a common shape S, and a joint's
+    rotation is computed once per value it actually has (the analytic IK's 8 candidates share
+    J1 in fours and J2, J3 in pairs). Returns p (3, *S) and R (3, 3, *S). A fast path for
+    :mod:`armbook.ik_analytic_batch`; the tests check it against :func:`fk_batch`.
+    """
+    nd = max(np.ndim(v) for v in q)
+    one = (1,) * nd
+    R = None  # (3, 3, *s); None means the identity so far
+    p = np.zeros((3,) + one)
+    k = 0
+    for link in chain.links:
+        if np.any(link.p_parent_body):
+            p = p + _rotate_b(R, link.p_parent_body, one)
+        if not (link.R_parent_body[0, 0] >= 1.0 - 1e-15 and link.R_parent_body[1, 1] >= 1.0 - 1e-15
+                and link.R_parent_body[2, 2] >= 1.0 - 1e-15):
+            C = link.R_parent_body
+            R = C.reshape((3, 3) + one) if R is None else np.einsum("ij...,jk->ik...", R, C)
+        if link.joint is None:
+            continue
+        value = np.asarray(q[k], dtype=float)
+        value = value.reshape((1,) * (nd - value.ndim) + value.shape) - link.q_ref
+        k += 1
+        if link.kind == "slide":
+            p = p + _rotate_b(R, link.axis, one) * value
+            continue
+        has_anchor = bool(np.any(link.anchor))
+        if has_anchor:
+            p = p + _rotate_b(R, link.anchor, one)
+        R = _times_axis_rotation_b(R, link.axis, value, one)
+        if has_anchor:
+            p = p - _rotate_b(R, link.anchor, one)
+    p = p + _rotate_b(R, chain.p_body_site, one)
+    C = chain.R_body_site
+    if not (C[0, 0] >= 1.0 - 1e-15 and C[1, 1] >= 1.0 - 1e-15 and C[2, 2] >= 1.0 - 1e-15):
+        R = C.reshape((3, 3) + one) if R is None else np.einsum("ij...,jk->ik...", R, C)
+    R = np.eye(3).reshape((3, 3) + one) if R is None else R
+    shape = np.broadcast_shapes(p.shape[1:], R.shape[2:])
+    return np.broadcast_to(p, (3,) + shape), np.broadcast_to(R, (3, 3) + shape)
+
+
+def _rotate_b(R, v: np.ndarray, one: tuple):
+    """R @ v for a (3, 3, *s) stack and a constant 3-vector, as (3, *s); zero entries of v are skipped."""
+    if R is None:
+        return v.reshape((3,) + one)
+    terms = [R[:, m] * v[m] for m in range(3) if v[m] != 0.0]
+    if not terms:
+        return np.zeros((3,) + one)
+    total = terms[0]
+    for term in terms[1:]:
+        total += term
+    return total
+
+
+def _times_axis_rotation_b(R, axis: np.ndarray, theta: np.ndarray, one: tuple) -> np.ndarray:
+    """R @ Rot(axis, theta), broadcasting R (3, 3, *s) against the angles theta (*t)."""
+    c, s = np.cos(theta), np.sin(theta)
+    principal = np.flatnonzero(np.abs(axis) > 1 - 1e-15)
+    if principal.size == 1:  # about ±X, ±Y or ±Z: only two columns of R change
+        k = int(principal[0])
+        if axis[k] < 0:
+            s = -s
+        i, j = _CYCLIC[k]
+        if R is None:
+            out = np.zeros((3, 3) + c.shape)
+            out[k, k] = 1.0
+            out[i, i], out[j, i], out[i, j], out[j, j] = c, s, -s, c
+            return out
+        out = np.empty((3, 3) + np.broadcast_shapes(R.shape[2:], c.shape))
+        col_i, col_j = R[:, i], R[:, j]
+        tmp = np.multiply(col_j, s)
+        np.multiply(col_i, c, out=out[:, i])
+        out[:, i] += tmp  # c col_i + s col_j
+        np.multiply(col_i, s, out=tmp)
+        np.multiply(col_j, c, out=out[:, j])
+        out[:, j] -= tmp  # c col_j - s col_i
+        out[:, k] = R[:, k]
+        return out
+    x, y, z = axis  # a general axis: Rodrigues, R_joint = I + s K + (1 - c) K²
+    K = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    K2 = K @ K
+    R_joint = np.eye(3).reshape((3, 3) + one) + K.reshape((3, 3) + one) * s + K2.reshape((3, 3) + one) * (1 - c)
+    if R is None:
+        return R_joint
+    return np.einsum("ij...,jk...->ik...", R, R_joint)

@@ -20,7 +20,9 @@ import numpy as np
 from armbook._checks import float_array, instance
 from armbook.errors import InputValueError
 from armbook.ik_analytic import _BRANCH_ORDER, ELBOW_COS_SLACK, SHOULDER_SINGULAR, WRIST_SINGULAR, SphericalWristIK
-from armbook.so3 import ROTATION_TOLERANCE, wrap_angle
+from armbook.fk_batch import _fk_broadcast
+from armbook.joint_space import LIMIT_SLACK
+from armbook.so3 import ROTATION_TOLERANCE
 
 #: Branch labels of the 8 candidates, in the order the single solve generates them
 #: (shoulder front/back, then elbow +θ2/-θ2, then wrist sign +/-).
@@ -57,79 +59,103 @@ def _poses(T) -> np.ndarray:
     if not np.all(np.isfinite(T)):
         raise InputValueError("T_world_tcp must be finite; it contains NaN or inf")
     bottom = np.abs(T[:, 3] - np.array([0.0, 0.0, 0.0, 1.0])).max(axis=1)
-    R = T[:, :3, :3]
-    orthonormal = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(axis=(1, 2)) <= ROTATION_TOLERANCE
-    bad = np.flatnonzero((bottom > 1e-9) | ~orthonormal | (np.linalg.det(R) < 0))
+    r = T[:, :3, :3].reshape(-1, 9).T  # r[3 i + k] = R[:, i, k]: R Rᵀ - I and det R entry by entry
+    err = np.zeros(T.shape[0])
+    for i in range(3):
+        for j in range(i, 3):
+            g = r[3 * i] * r[3 * j] + r[3 * i + 1] * r[3 * j + 1] + r[3 * i + 2] * r[3 * j + 2] - (i == j)
+            np.maximum(err, np.abs(g), out=err)
+    det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) + r[2] * (r[3] * r[7] - r[4] * r[6])
+    bad = np.flatnonzero((bottom > 1e-9) | (err > ROTATION_TOLERANCE) | (det < 0))
     if bad.size:
         raise InputValueError(f"T_world_tcp[{bad[0]}] is not a rigid transform ({bad.size} of {T.shape[0]} are not)")
     return T
 
 
 def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
-    """Every closed-form solution for each of the N TCP poses ``T_world_tcp`` (N, 4, 4), verified by FK."""
+    """Every closed-form solution for each of the N TCP poses ``T_world_tcp`` (N, 4, 4), verified by FK.
+
+    Arrays are laid out (N, shoulder, elbow, wrist) = (N, 2, 2, 2), each joint with only the
+    axes it depends on (J1 (N, 2, 1, 1), J2 and J3 (N, 2, 2, 1)), matrices component first.
+    """
     instance("ik", ik, SphericalWristIK, " (SphericalWristIK(model))")
     T = _poses(T_world_tcp)
     N = T.shape[0]
-    R_world_flange = T[:, :3, :3] @ ik.R_flange_tcp.T
-    p_world_wc = T[:, :3, 3] - R_world_flange @ ik.p_flange_tcp
+    R_world_flange = (T[:, :3, :3].reshape(-1, 3) @ ik.R_flange_tcp.T).reshape(N, 3, 3)
+    p_world_wc = T[:, :3, 3] - (R_world_flange.reshape(-1, 3) @ ik.p_flange_tcp).reshape(N, 3)
     R_j1_world, p_j1_world = ik.T_j1_world[:3, :3], ik.T_j1_world[:3, 3]
-    p_j1_wc = p_world_wc @ R_j1_world.T + p_j1_world
-    R_j1_flange = R_j1_world @ R_world_flange
-    x, y, z = p_j1_wc.T
+    x, y, z = (R_j1_world @ p_world_wc.T) + p_j1_world[:, None]  # the wrist centre in the J1 frame
+    F = np.tensordot(R_j1_world, R_world_flange, axes=(1, 1)).transpose(0, 2, 1)  # R_j1_flange (3, 3, N)
 
-    # the arm: J1 (front, back), then the triangle's elbow (+θ2, -θ2), shape (N, 2, 2)
-    q1_front = np.arctan2(-y, -x)
-    q1 = np.stack([q1_front, wrap_angle(q1_front + np.pi)], axis=1)[:, :, None]
+    # the arm: J1 (front, back) (N, 2), then the triangle's elbow (+θ2, -θ2) (N, 2, 2)
+    q1 = np.empty((N, 2))
+    q1[:, 0] = np.arctan2(-y, -x)
+    q1[:, 1] = (q1[:, 0] + np.pi + np.pi) % (2 * np.pi) - np.pi  # wrap_angle(front + π)
+    c1, s1 = np.cos(q1), np.sin(q1)
     s_x, s_z, a, b = ik.p_j1_shoulder[0], ik.p_j1_shoulder[2], ik.a, ik.b
-    u = np.cos(q1) * x[:, None, None] + np.sin(q1) * y[:, None, None] - s_x
-    w = (z - s_z)[:, None, None]
+    u = c1 * x[:, None] + s1 * y[:, None] - s_x
+    w = (z - s_z)[:, None]
     c = (u * u + w * w - a * a - b * b) / (2 * a * b)
     reachable = np.abs(c) <= 1 + ELBOW_COS_SLACK
     theta2_abs = np.arccos(np.clip(c, -1.0, 1.0))
-    theta2 = theta2_abs * np.array([1.0, -1.0])  # (N, 2, 2)
-    theta1 = np.arctan2(u, w) - np.arctan2(b * np.sin(theta2), a + b * np.cos(theta2))
-    q2, q3 = theta1 - ik.psi, theta2 - ik.phi + ik.psi
-    up = np.where(np.abs(u) > 1e-12, u * np.sin(theta2) > 0, theta2 < 0)
-    q1 = np.broadcast_to(q1, q2.shape)
+    sin_t2 = np.sin(theta2_abs)
+    beta = np.arctan2(b * sin_t2, a + b * np.cos(theta2_abs))  # for -θ2 it is -beta
+    elbow = np.array([1.0, -1.0])
+    theta2 = theta2_abs[..., None] * elbow
+    q2 = (np.arctan2(u, w)[..., None] - beta[..., None] * elbow) - ik.psi
+    q3 = theta2 - ik.phi + ik.psi
+    up = np.where(np.abs(u[..., None]) > 1e-12, u[..., None] * (sin_t2[..., None] * elbow) > 0, theta2 < 0)
 
-    # the wrist: Rx(q4) Ry(q5) Rx(q6) = M = (Rz(q1) Ry(q2 + q3))ᵀ R_j1_flange, shape (N, 2, 2, 2)
-    c1, s1, c23, s23 = np.cos(q1), np.sin(q1), np.cos(q2 + q3), np.sin(q2 + q3)
-    R_j1_link3 = np.stack([np.stack([c1 * c23, -s1, c1 * s23], -1), np.stack([s1 * c23, c1, s1 * s23], -1),
-                           np.stack([-s23, np.zeros_like(s23), c23], -1)], -2)  # Rz(q1) Ry(q2 + q3)
-    M = np.swapaxes(R_j1_link3, -1, -2) @ R_j1_flange[:, None, None]
-    s5 = np.hypot(M[..., 0, 1], M[..., 0, 2])
+    # the wrist: Rx(q4) Ry(q5) Rx(q6) = M = Ry(q2 + q3)ᵀ Rz(q1)ᵀ R_j1_flange, entry by entry
+    A0 = [c1 * F[0, j][:, None] + s1 * F[1, j][:, None] for j in range(3)]  # rows of Rz(q1)ᵀ F, (N, 2)
+    A1 = [c1 * F[1, j][:, None] - s1 * F[0, j][:, None] for j in range(2)]
+    A2 = [F[2, j][:, None] for j in range(3)]
+    c23, s23 = np.cos(q2 + q3), np.sin(q2 + q3)
+    M0 = [c23 * A0[j][..., None] - s23 * A2[j][..., None] for j in range(3)]
+    M10, M11 = A1[0][..., None], A1[1][..., None]
+    M20, M21 = (s23 * A0[j][..., None] + c23 * A2[j][..., None] for j in range(2))
+    s5 = np.hypot(M0[1], M0[2])
+    # wrist sign +1 and -1: q5 = atan2(±s5, M00) = ±q5⁺, and q4 = atan2(±M10, ∓M20), whose cos
+    # and sin are ±(cos q4⁺, sin q4⁺); so q6 = atan2(±n, ±d) with n, d from the + branch alone
     sign = np.array([1.0, -1.0])
-    q5 = np.arctan2(sign * s5[..., None], M[..., 0, 0][..., None])
-    q4 = np.arctan2(sign * M[..., 1, 0][..., None], -sign * M[..., 2, 0][..., None])
+    q5_plus = np.arctan2(s5, M0[0])
+    q5 = q5_plus[..., None] * sign
+    q4 = np.arctan2(M10[..., None] * sign, M20[..., None] * -sign)
+    c4, s4 = np.cos(q4[..., 0]), np.sin(q4[..., 0])
     # q6 from what is left, Rx(q6) = Ry(q5)ᵀ Rx(q4)ᵀ M: its (2,1) and (1,1) entries
-    c4, s4, c5, s5_ = np.cos(q4), np.sin(q4), np.cos(q5), np.sin(q5)
-    M_ = M[..., None, :, :]
-    row1 = c4[..., None] * M_[..., 1, :] + s4[..., None] * M_[..., 2, :]  # (Rx(q4)ᵀ M) row 1
-    row0, row2 = M_[..., 0, :], -s4[..., None] * M_[..., 1, :] + c4[..., None] * M_[..., 2, :]
-    N21 = s5_ * row0[..., 1] + c5 * row2[..., 1]
-    q6 = np.arctan2(N21, row1[..., 1])
+    n = np.sin(q5_plus) * M0[1] + np.cos(q5_plus) * (c4 * M21 - s4 * M11)
+    d = c4 * M11 + s4 * M21
+    q6 = np.arctan2(n[..., None] * sign, d[..., None] * sign)
 
-    # the 8 candidates per pose, in the single solve's generation order, then sorted by branch
+    # into the joint ranges, then FK of all 8 candidates (each joint computed once per value)
+    q = [_into_range(v.reshape(v.shape + (1,) * (4 - v.ndim)) + ik.q_ref[k], ik.space.lower[k], ik.space.upper[k])
+         for k, v in enumerate((q1, q2, q3, q4, q5, q6))]
+    p_fk, R_fk = _fk_broadcast(ik.chain, q)
     shape = (N, 2, 2, 2)
-    Q = np.stack([np.broadcast_to(v[..., None], shape) for v in (q1, q2, q3)] + [q4, q5, q6], axis=-1).reshape(N, 8, 6)
-    exists = np.broadcast_to(reachable[..., None], shape).reshape(N, 8)
-    key = (np.array([0, 4])[:, None, None] + np.where(up, 0, 2)[..., None] + np.where(q5 > 0, 1, 0)).reshape(N, 8)
-    order = np.argsort(np.where(exists, key, 99), axis=1, kind="stable")
-    Q, exists, key = (np.take_along_axis(v, order[..., None] if v.ndim == 3 else order, axis=1) for v in (Q, exists, key))
-    Q = ik.space.into_range(Q.reshape(-1, 6) + ik.q_ref).reshape(N, 8, 6)
+    fk_error = np.maximum(np.abs(p_fk - T[:, :3, 3].T.reshape(3, N, 1, 1, 1)).max(axis=0),
+                          np.abs(R_fk - T[:, :3, :3].transpose(1, 2, 0).reshape(3, 3, N, 1, 1, 1)).max(axis=(0, 1)))
+    within = np.ones(shape, dtype=bool)
+    for k, v in enumerate(q):
+        within &= (v >= ik.space.lower[k] - LIMIT_SLACK) & (v <= ik.space.upper[k] + LIMIT_SLACK)
 
-    p_fk, R_fk = ik.chain.fk_batch(Q.reshape(-1, 6), check_limits=False, with_rotation=True)
-    fk_error = np.maximum(np.abs(p_fk.reshape(N, 8, 3) - T[:, None, :3, 3]).max(axis=2),
-                          np.abs(R_fk.reshape(N, 8, 3, 3) - T[:, None, :3, :3]).max(axis=(2, 3)))
-    within = ik.space.within(Q.reshape(-1, 6)).all(axis=1).reshape(N, 8) & exists
-    labels = np.array([f"{sh}, elbow {el}, {wr}" for sh in _SHOULDERS for el in ("up", "down") for wr in _WRISTS])
-    branch = np.where(exists, labels[_KEY_TO_LABEL[key]], "")
-    Q = np.where(exists[..., None], Q, np.nan)
-    fk_error = np.where(exists, fk_error, np.nan)
+    # the single solve's order: sort the 8 slots of each pose by branch, empty slots last
+    exists = np.broadcast_to(reachable[..., None, None], shape).reshape(N, 8)
+    key = (np.array([0, 4])[:, None, None] + np.where(up, 0, 2)[..., None] + (q5 > 0)).reshape(N, 8)
+    key = np.where(exists, key, 99)
+    take = (np.argsort(key, axis=1, kind="stable") + 8 * np.arange(N)[:, None]).ravel()
+    Q = np.empty(shape + (6,))
+    for k, v in enumerate(q):
+        Q[..., k] = v
+    Q = Q.reshape(-1, 6)[take].reshape(N, 8, 6)
+    key, exists = key.ravel()[take].reshape(N, 8), exists.ravel()[take].reshape(N, 8)
+    within = within.ravel()[take].reshape(N, 8) & exists
+    fk_error = np.where(exists, fk_error.ravel()[take].reshape(N, 8), np.nan)
+    branch = _LABEL_OF_KEY[key]
+    Q[~exists] = np.nan
 
     # poses where a branch degenerates: the readable solve, row by row
     degenerate = (np.hypot(x, y) < SHOULDER_SINGULAR) | (s5 < WRIST_SINGULAR).any(axis=(1, 2)) | (
-        reachable & ((theta2_abs < 1e-9) | (np.pi - theta2_abs < 1e-9))).any(axis=(1, 2))
+        reachable & ((theta2_abs < 1e-9) | (np.pi - theta2_abs < 1e-9))).any(axis=1)
     for k in np.flatnonzero(degenerate):
         solutions = ik.solve(T[k]).solutions
         Q[k], exists[k], within[k], fk_error[k], branch[k] = np.nan, False, False, np.nan, ""
@@ -139,8 +165,35 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
     return AnalyticBatch(Q, exists, within, fk_error, branch, degenerate)
 
 
-#: Sort key of a branch (front 0 / back 4, up 0 / down 2, no flip 0 / flip 1) -> its index in the labels
-#: (the order shoulder, elbow, wrist of the labels); 99, an empty slot, -> 0.
-_KEY_TO_LABEL = np.zeros(100, dtype=int)
-for _i, (_sh, _el, _wr) in enumerate((sh, el, wr) for sh in _SHOULDERS for el in ("up", "down") for wr in _WRISTS):
-    _KEY_TO_LABEL[_BRANCH_ORDER[_sh] + _BRANCH_ORDER[_el] + _BRANCH_ORDER[_wr]] = _i
+def _into_range(q: np.ndarray, lower: float, upper: float) -> np.ndarray:
+    """:meth:`armbook.joint_space.JointSpace.into_range` for one joint's values (any shape).
+
+    The same choice (the value in [-π, π) if it fits, else the first of +2π, -2π, +4π, -4π that
+    does, else the value itself), but only the values that need it are touched: those outside
+    [-π, π) are wrapped, those outside [lower, upper] searched (to the last bit, a value already in
+    [-π, π) is kept as it is instead of going through the wrap's rounding).
+    """
+    v = q.copy()
+    far = (q < -np.pi) | (q >= np.pi)
+    if far.any():
+        v[far] = (q[far] + np.pi) % (2 * np.pi) - np.pi  # wrap_angle
+    outside = (v < lower) | (v > upper)
+    if not outside.any():
+        return v
+    w = v[outside]
+    chosen, done = w.copy(), np.zeros(w.shape, dtype=bool)
+    for alias in (0.0, 2 * np.pi, -2 * np.pi, 4 * np.pi, -4 * np.pi):  # in order: the first that fits
+        cand = w + alias
+        ok = ~done & (cand >= lower - LIMIT_SLACK) & (cand <= upper + LIMIT_SLACK)
+        chosen[ok] = np.clip(cand[ok], lower, upper)
+        done |= ok
+    v[outside] = chosen
+    return v
+
+
+#: Sort key of a branch (front 0 / back 4, up 0 / down 2, no flip 0 / flip 1) -> its label like
+#: "front, elbow up, no flip"; 99, an empty slot, -> "".
+_LABEL_OF_KEY = np.full(100, "", dtype=object)
+for _sh, _el, _wr in ((sh, el, wr) for sh in _SHOULDERS for el in ("up", "down") for wr in _WRISTS):
+    _LABEL_OF_KEY[_BRANCH_ORDER[_sh] + _BRANCH_ORDER[_el] + _BRANCH_ORDER[_wr]] = f"{_sh}, elbow {_el}, {_wr}"
+_LABEL_OF_KEY = _LABEL_OF_KEY.astype(str)

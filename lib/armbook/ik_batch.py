@@ -101,7 +101,10 @@ def _log_batch(R: np.ndarray) -> np.ndarray:
     precision except near θ = π, where the axis is read from the symmetric part instead:
     (R + Rᵀ)/2 - cos θ I = (1 - cos θ) a aᵀ.
     """
-    v = np.stack([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    v = np.empty((3, R.shape[2]))
+    np.subtract(R[2, 1], R[1, 2], out=v[0])
+    np.subtract(R[0, 2], R[2, 0], out=v[1])
+    np.subtract(R[1, 0], R[0, 1], out=v[2])
     v *= 0.5
     c = 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)
     s = np.sqrt(np.einsum("in,in->n", v, v))
@@ -152,7 +155,7 @@ def _dls(J: np.ndarray, e: np.ndarray, lam2: float) -> np.ndarray:
             y = np.linalg.solve(A.transpose(2, 0, 1), e.T[:, :, None])[:, :, 0].T
         else:
             y = _cholesky_solve(A, e)
-        if not np.all(np.isfinite(y)):
+        if not math.isfinite(y.sum()):  # a NaN or inf anywhere (a sum that overflows only costs the SVD)
             raise np.linalg.LinAlgError
     except np.linalg.LinAlgError:  # λ² lost in J Jᵀ: the same step from the SVD, which needs only σ² + λ² > 0
         U, s, Vt = np.linalg.svd(J.transpose(2, 0, 1), full_matrices=False)

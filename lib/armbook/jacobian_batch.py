@@ -74,6 +74,7 @@ class ChainPlan:
         self.site_offset = _offset(chain.p_body_site)
         self.R_site = None if _identity(chain.R_body_site) else chain.R_body_site
         self.slides = np.array([j.kind == "slide" for j in chain.joints])
+        self.any_slide = bool(self.slides.any())
         joints = [joint for _, _, joint in self.steps if joint is not None]
         self.q_ref = np.array([[joint[4]] for joint in joints])
         self.any_ref = bool(np.any(self.q_ref))
@@ -132,12 +133,13 @@ class ChainPlan:
         J[0] = W[:, 1] * L[:, 2] - W[:, 2] * L[:, 1]
         J[1] = W[:, 2] * L[:, 0] - W[:, 0] * L[:, 2]
         J[2] = W[:, 0] * L[:, 1] - W[:, 1] * L[:, 0]
-        if self.slides.any():
+        if self.any_slide:
             J[:3, self.slides] = np.moveaxis(W[self.slides], 0, 1)
         if not rotation:
             return p, None, J
-        J[3:] = np.moveaxis(W, 0, 1)
-        J[3:, self.slides] = 0.0
+        J[3:] = W.transpose(1, 0, 2)
+        if self.any_slide:
+            J[3:, self.slides] = 0.0
         R = np.empty((3, 3, N))
         R[:, 0], R[:, 1], R[:, 2] = cols
         if self.R_site is not None:

@@ -122,3 +122,16 @@ def test_one_joint_into_range_takes_the_same_alias_as_the_joint_space():
     for k in range(6):
         got = _into_range(Q[:, k].reshape(100, 30), space.lower[k], space.upper[k]).ravel()
         np.testing.assert_allclose(got, expected[:, k], rtol=0, atol=1e-15)
+
+
+def test_half_turn_is_the_direct_atan2_of_the_negated_pair():
+    from armbook.ik_analytic_batch import _with_half_turn
+    from armbook.so3 import wrap_angle
+
+    rng = np.random.default_rng(19)
+    y, x = rng.standard_normal(5000), rng.standard_normal(5000)
+    y[:4], x[:4] = [0.0, -0.0, 0.0, -0.0], [1.0, 1.0, -1.0, -1.0]  # the signed zeros on both sides
+    both = _with_half_turn(np.arctan2(y, x))
+    np.testing.assert_array_equal(both[:, 0], np.arctan2(y, x))
+    np.testing.assert_allclose(both[:, 1], np.arctan2(-y, -x), rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(wrap_angle(both[:4, 1]), wrap_angle(np.arctan2(-y[:4], -x[:4])))

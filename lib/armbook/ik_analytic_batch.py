@@ -72,6 +72,7 @@ def _poses(T) -> np.ndarray:
     return T
 
 
+@np.errstate(divide="ignore", invalid="ignore")  # the ratios of a degenerate pose; it is solved again below
 def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
     """Every closed-form solution for each of the N TCP poses ``T_world_tcp`` (N, 4, 4), verified by FK.
 
@@ -91,15 +92,21 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
     q1 = np.empty((N, 2))
     q1[:, 0] = np.arctan2(-y, -x)
     q1[:, 1] = (q1[:, 0] + np.pi + np.pi) % (2 * np.pi) - np.pi  # wrap_angle(front + π)
-    c1, s1 = np.cos(q1), np.sin(q1)
+    rho = np.hypot(x, y)  # cos and sin of q1 as ratios (ρ = 0 is a degenerate pose, solved again below)
+    c1, s1 = np.empty((N, 2)), np.empty((N, 2))
+    np.divide(-x, rho, out=c1[:, 0])
+    np.divide(-y, rho, out=s1[:, 0])
+    np.negative(c1[:, 0], out=c1[:, 1])
+    np.negative(s1[:, 0], out=s1[:, 1])
     s_x, s_z, a, b = ik.p_j1_shoulder[0], ik.p_j1_shoulder[2], ik.a, ik.b
     u = c1 * x[:, None] + s1 * y[:, None] - s_x
     w = (z - s_z)[:, None]
     c = (u * u + w * w - a * a - b * b) / (2 * a * b)
     reachable = np.abs(c) <= 1 + ELBOW_COS_SLACK
-    theta2_abs = np.arccos(np.clip(c, -1.0, 1.0))
-    sin_t2 = np.sin(theta2_abs)
-    beta = np.arctan2(b * sin_t2, a + b * np.cos(theta2_abs))  # for -θ2 it is -beta
+    cos_t2 = np.clip(c, -1.0, 1.0)
+    theta2_abs = np.arccos(cos_t2)
+    sin_t2 = np.sqrt((1.0 - cos_t2) * (1.0 + cos_t2))
+    beta = np.arctan2(b * sin_t2, a + b * cos_t2)  # for -θ2 it is -beta
     elbow = np.array([1.0, -1.0])
     theta2 = theta2_abs[..., None] * elbow
     q2 = (np.arctan2(u, w)[..., None] - beta[..., None] * elbow) - ik.psi
@@ -115,17 +122,18 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
     M10, M11 = A1[0][..., None], A1[1][..., None]
     M20, M21 = (s23 * A0[j][..., None] + c23 * A2[j][..., None] for j in range(2))
     s5 = np.hypot(M0[1], M0[2])
-    # wrist sign +1 and -1: q5 = atan2(±s5, M00) = ±q5⁺, and q4 = atan2(±M10, ∓M20), whose cos
-    # and sin are ±(cos q4⁺, sin q4⁺); so q6 = atan2(±n, ±d) with n, d from the + branch alone
+    # wrist sign +1 and -1 ("no flip" and "flip" in some order): q5 = atan2(±s5, M00) = ±q5⁺,
+    # q4 = atan2(±M10, ∓M20), so the - branch is q4⁺ turned by half a turn, and with it q6
     sign = np.array([1.0, -1.0])
     q5_plus = np.arctan2(s5, M0[0])
     q5 = q5_plus[..., None] * sign
-    q4 = np.arctan2(M10[..., None] * sign, M20[..., None] * -sign)
-    c4, s4 = np.cos(q4[..., 0]), np.sin(q4[..., 0])
+    q4_plus = np.arctan2(M10, -M20)
+    h4, h5 = np.hypot(M10, M20), np.hypot(s5, M0[0])  # cos and sin of q4⁺, q5⁺ as ratios
+    c4, s4 = -M20 / h4, M10 / h4
     # q6 from what is left, Rx(q6) = Ry(q5)ᵀ Rx(q4)ᵀ M: its (2,1) and (1,1) entries
-    n = np.sin(q5_plus) * M0[1] + np.cos(q5_plus) * (c4 * M21 - s4 * M11)
-    d = c4 * M11 + s4 * M21
-    q6 = np.arctan2(n[..., None] * sign, d[..., None] * sign)
+    n = (s5 / h5) * M0[1] + (M0[0] / h5) * (c4 * M21 - s4 * M11)
+    q6_plus = np.arctan2(n, c4 * M11 + s4 * M21)
+    q4, q6 = _with_half_turn(q4_plus), _with_half_turn(q6_plus)
 
     # into the joint ranges, then FK of all 8 candidates (each joint computed once per value)
     q = [_into_range(v.reshape(v.shape + (1,) * (4 - v.ndim)) + ik.q_ref[k], ik.space.lower[k], ik.space.upper[k])
@@ -154,7 +162,7 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
     Q[~exists] = np.nan
 
     # poses where a branch degenerates: the readable solve, row by row
-    degenerate = (np.hypot(x, y) < SHOULDER_SINGULAR) | (s5 < WRIST_SINGULAR).any(axis=(1, 2)) | (
+    degenerate = (rho < SHOULDER_SINGULAR) | (s5 < WRIST_SINGULAR).any(axis=(1, 2)) | (
         reachable & ((theta2_abs < 1e-9) | (np.pi - theta2_abs < 1e-9))).any(axis=1)
     for k in np.flatnonzero(degenerate):
         solutions = ik.solve(T[k]).solutions
@@ -163,6 +171,15 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
             Q[k, j], exists[k, j], within[k, j], fk_error[k, j], branch[k, j] = (s.q, True, s.within_limits,
                                                                                   s.fk_error, s.branch)
     return AnalyticBatch(Q, exists, within, fk_error, branch, degenerate)
+
+
+def _with_half_turn(a: np.ndarray) -> np.ndarray:
+    """(..., 2): a = atan2(y, x) and atan2(-y, -x), the same angle turned by half a turn: a - π
+    for a >= +0, a + π for a <= -0 (as atan2 itself treats the signed zeros), to the last bit or so."""
+    out = np.empty(a.shape + (2,))
+    out[..., 0] = a
+    np.subtract(a, np.copysign(np.pi, a), out=out[..., 1])
+    return out
 
 
 def _into_range(q: np.ndarray, lower: float, upper: float) -> np.ndarray:
@@ -185,7 +202,7 @@ def _into_range(q: np.ndarray, lower: float, upper: float) -> np.ndarray:
     for alias in (0.0, 2 * np.pi, -2 * np.pi, 4 * np.pi, -4 * np.pi):  # in order: the first that fits
         cand = w + alias
         ok = ~done & (cand >= lower - LIMIT_SLACK) & (cand <= upper + LIMIT_SLACK)
-        chosen[ok] = np.clip(cand[ok], lower, upper)
+        chosen[ok] = np.minimum(np.maximum(cand[ok], lower), upper)  # np.clip, without its overhead
         done |= ok
     v[outside] = chosen
     return v

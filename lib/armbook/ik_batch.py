@@ -215,12 +215,14 @@ def _iterate(chain, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, s
     for k in range(max_iter + 1):
         p, R, J = plan.site_jacobians(q, pose)
         e = p_target - p
-        err_pos = np.sqrt(np.einsum("in,in->n", e, e))
+        pos2 = np.einsum("in,in->n", e, e)
+        err_pos = np.sqrt(pos2)
         if pose:
             e_rot = _log_batch(np.einsum("acn,bcn->abn", R_target, R))
-            err_rot = np.sqrt(np.einsum("in,in->n", e_rot, e_rot))
+            rot2 = np.einsum("in,in->n", e_rot, e_rot)
+            err_rot = np.sqrt(rot2)
             e = np.concatenate([e, e_rot])
-            score = np.sqrt(err_pos * err_pos + err_rot * err_rot)
+            score = np.sqrt(pos2 + rot2)  # |e| over all six entries, as the single solve's score
             done = (err_pos < tol) & (err_rot < tol_rot)
         else:
             err_rot, score, done = err_pos, err_pos, err_pos < tol
@@ -233,7 +235,8 @@ def _iterate(chain, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, s
         progress = score < ref_score * keep
         np.copyto(ref_score, score, where=progress)
         np.copyto(ref_iter, k, where=progress)
-        stalled = ~(done | progress) & (k - ref_iter >= stall_iter)
+        # (no target can stall before stall_iter iterations: ref_iter >= 0)
+        stalled = ~(done | progress) & (k - ref_iter >= stall_iter) if k >= stall_iter else np.zeros(idx.size, bool)
         leave = done | stalled if k < max_iter else np.ones(idx.size, bool)
         if leave.any():
             out = idx[leave]
@@ -262,9 +265,9 @@ def _iterate(chain, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, s
         q = q + dq
         for i, low, high in wrap_rows:  # a full-turn hinge past a limit continues from the other end
             row = q[i]
-            row -= (row > high) * (2 * math.pi)
-            row += (row < low) * (2 * math.pi)
-        np.clip(q, lo, hi, out=q)
+            np.subtract(row, 2 * math.pi, out=row, where=row > high)
+            np.add(row, 2 * math.pi, out=row, where=row < low)
+        np.minimum(np.maximum(q, lo, out=q), hi, out=q)  # np.clip(q, lo, hi), without its wrapper's cost
     return IKBatchResult(Q=Q_out, success=why_out == 0, iterations=it_out, residual=res_out,
                          residual_rot=rot_out if pose else None, reason=np.array(REASONS)[why_out], mode=mode)
 

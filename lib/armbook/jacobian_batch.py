@@ -57,6 +57,9 @@ def _identity(C: np.ndarray) -> bool:
     return bool(C[0, 0] >= 1.0 - 1e-15 and C[1, 1] >= 1.0 - 1e-15 and C[2, 2] >= 1.0 - 1e-15)
 
 
+_EYE3 = np.eye(3)[:, :, None]
+
+
 class ChainPlan:
     """The chain's links, read once into what each step of the recursion must do."""
 
@@ -91,9 +94,7 @@ class ChainPlan:
         theta = Q - self.q_ref if self.any_ref else Q
         C, S = np.cos(theta), np.sin(theta) * self.signs
         C3, S3 = np.repeat(C[:, None], 3, axis=1), np.repeat(S[:, None], 3, axis=1)  # (n, 3, N): no broadcast per step
-        cols = [np.zeros((3, N)) for _ in range(3)]
-        for c in range(3):
-            cols[c][c] = 1.0
+        cols = list(np.repeat(_EYE3, N, axis=2))  # the identity's columns (its rows: it is symmetric), each (3, N)
         p = np.zeros((3, N))
         W, A = np.empty((self.n, 3, N)), np.empty((self.n, 3, N))  # world axes and axis points
         k = 0

@@ -88,60 +88,18 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
     x, y, z = (R_j1_world @ p_world_wc.T) + p_j1_world[:, None]  # the wrist centre in the J1 frame
     F = np.tensordot(R_j1_world, R_world_flange, axes=(1, 1)).transpose(0, 2, 1)  # R_j1_flange (3, 3, N)
 
-    # the arm: J1 (front, back) (N, 2), then the triangle's elbow (+θ2, -θ2) (N, 2, 2)
-    q1 = np.empty((N, 2))
-    q1[:, 0] = np.arctan2(-y, -x)
-    q1[:, 1] = (q1[:, 0] + np.pi + np.pi) % (2 * np.pi) - np.pi  # wrap_angle(front + π)
-    rho = np.hypot(x, y)  # cos and sin of q1 as ratios (ρ = 0 is a degenerate pose, solved again below)
-    c1, s1 = np.empty((N, 2)), np.empty((N, 2))
-    np.divide(-x, rho, out=c1[:, 0])
-    np.divide(-y, rho, out=s1[:, 0])
-    np.negative(c1[:, 0], out=c1[:, 1])
-    np.negative(s1[:, 0], out=s1[:, 1])
-    s_x, s_z, a, b = ik.p_j1_shoulder[0], ik.p_j1_shoulder[2], ik.a, ik.b
-    u = c1 * x[:, None] + s1 * y[:, None] - s_x
-    w = (z - s_z)[:, None]
-    c = (u * u + w * w - a * a - b * b) / (2 * a * b)
-    reachable = np.abs(c) <= 1 + ELBOW_COS_SLACK
-    cos_t2 = np.clip(c, -1.0, 1.0)
-    theta2_abs = np.arccos(cos_t2)
-    sin_t2 = np.sqrt((1.0 - cos_t2) * (1.0 + cos_t2))
-    beta = np.arctan2(b * sin_t2, a + b * cos_t2)  # for -θ2 it is -beta
-    elbow = np.array([1.0, -1.0])
-    theta2 = theta2_abs[..., None] * elbow
-    q2 = (np.arctan2(u, w)[..., None] - beta[..., None] * elbow) - ik.psi
-    q3 = theta2 - ik.phi + ik.psi
-    up = np.where(np.abs(u[..., None]) > 1e-12, u[..., None] * (sin_t2[..., None] * elbow) > 0, theta2 < 0)
-
-    # the wrist: Rx(q4) Ry(q5) Rx(q6) = M = Ry(q2 + q3)ᵀ Rz(q1)ᵀ R_j1_flange, entry by entry
-    A0 = [c1 * F[0, j][:, None] + s1 * F[1, j][:, None] for j in range(3)]  # rows of Rz(q1)ᵀ F, (N, 2)
-    A1 = [c1 * F[1, j][:, None] - s1 * F[0, j][:, None] for j in range(2)]
-    A2 = [F[2, j][:, None] for j in range(3)]
-    c23, s23 = np.cos(q2 + q3), np.sin(q2 + q3)
-    M0 = [c23 * A0[j][..., None] - s23 * A2[j][..., None] for j in range(3)]
-    M10, M11 = A1[0][..., None], A1[1][..., None]
-    M20, M21 = (s23 * A0[j][..., None] + c23 * A2[j][..., None] for j in range(2))
-    s5 = np.hypot(M0[1], M0[2])
-    # wrist sign +1 and -1 ("no flip" and "flip" in some order): q5 = atan2(±s5, M00) = ±q5⁺,
-    # q4 = atan2(±M10, ∓M20), so the - branch is q4⁺ turned by half a turn, and with it q6
-    sign = np.array([1.0, -1.0])
-    q5_plus = np.arctan2(s5, M0[0])
-    q5 = q5_plus[..., None] * sign
-    q4_plus = np.arctan2(M10, -M20)
-    h4, h5 = np.hypot(M10, M20), np.hypot(s5, M0[0])  # cos and sin of q4⁺, q5⁺ as ratios
-    c4, s4 = -M20 / h4, M10 / h4
-    # q6 from what is left, Rx(q6) = Ry(q5)ᵀ Rx(q4)ᵀ M: its (2,1) and (1,1) entries
-    n = (s5 / h5) * M0[1] + (M0[0] / h5) * (c4 * M21 - s4 * M11)
-    q6_plus = np.arctan2(n, c4 * M11 + s4 * M21)
-    q4, q6 = _with_half_turn(q4_plus), _with_half_turn(q6_plus)
+    q1, c1, s1, q2, q3, reachable, theta2_abs, up, rho = _arm(ik, x, y, z)
+    q4, q5, q6, s5 = _wrist(F, c1, s1, q2, q3)
 
     # into the joint ranges, then FK of all 8 candidates (each joint computed once per value)
     q = [_into_range(v.reshape(v.shape + (1,) * (4 - v.ndim)) + ik.q_ref[k], ik.space.lower[k], ik.space.upper[k])
          for k, v in enumerate((q1, q2, q3, q4, q5, q6))]
     p_fk, R_fk = _fk_broadcast(ik.chain, q)
     shape = (N, 2, 2, 2)
-    fk_error = np.maximum(np.abs(p_fk - T[:, :3, 3].T.reshape(3, N, 1, 1, 1)).max(axis=0),
-                          np.abs(R_fk - T[:, :3, :3].transpose(1, 2, 0).reshape(3, 3, N, 1, 1, 1)).max(axis=(0, 1)))
+    dp = np.subtract(p_fk, T[:, :3, 3].T.reshape(3, N, 1, 1, 1))  # |FK - T|, largest entry, in place
+    dR = np.subtract(R_fk, T[:, :3, :3].transpose(1, 2, 0).reshape(3, 3, N, 1, 1, 1))
+    fk_error = np.maximum(np.abs(dp, out=dp).max(axis=0), np.abs(dR, out=dR).max(axis=(0, 1)))
+    del p_fk, R_fk, dp, dR
     within = np.ones(shape, dtype=bool)
     for k, v in enumerate(q):
         within &= (v >= ik.space.lower[k] - LIMIT_SLACK) & (v <= ik.space.upper[k] + LIMIT_SLACK)
@@ -171,6 +129,64 @@ def solve_batch(ik: SphericalWristIK, T_world_tcp) -> AnalyticBatch:
             Q[k, j], exists[k, j], within[k, j], fk_error[k, j], branch[k, j] = (s.q, True, s.within_limits,
                                                                                   s.fk_error, s.branch)
     return AnalyticBatch(Q, exists, within, fk_error, branch, degenerate)
+
+
+def _arm(ik: SphericalWristIK, x, y, z):
+    """J1, J2, J3 for the wrist centres (x, y, z) in the J1 frame (N,): q1 (N, 2), c1, s1 its cos and
+    sin, q2 and q3 (N, 2, 2), reachable (N, 2), |θ2| (N, 2), elbow up (N, 2, 2), ρ (N,)."""
+    N = x.shape[0]
+    # J1 (front, back) (N, 2), then the triangle's elbow (+θ2, -θ2) (N, 2, 2)
+    q1 = np.empty((N, 2))
+    q1[:, 0] = np.arctan2(-y, -x)
+    q1[:, 1] = (q1[:, 0] + np.pi + np.pi) % (2 * np.pi) - np.pi  # wrap_angle(front + π)
+    rho = np.hypot(x, y)  # cos and sin of q1 as ratios (ρ = 0 is a degenerate pose, solved again below)
+    c1, s1 = np.empty((N, 2)), np.empty((N, 2))
+    np.divide(-x, rho, out=c1[:, 0])
+    np.divide(-y, rho, out=s1[:, 0])
+    np.negative(c1[:, 0], out=c1[:, 1])
+    np.negative(s1[:, 0], out=s1[:, 1])
+    s_x, s_z, a, b = ik.p_j1_shoulder[0], ik.p_j1_shoulder[2], ik.a, ik.b
+    u = c1 * x[:, None] + s1 * y[:, None] - s_x
+    w = (z - s_z)[:, None]
+    c = (u * u + w * w - a * a - b * b) / (2 * a * b)
+    reachable = np.abs(c) <= 1 + ELBOW_COS_SLACK
+    cos_t2 = np.clip(c, -1.0, 1.0)
+    theta2_abs = np.arccos(cos_t2)
+    sin_t2 = np.sqrt((1.0 - cos_t2) * (1.0 + cos_t2))
+    beta = np.arctan2(b * sin_t2, a + b * cos_t2)  # for -θ2 it is -beta
+    elbow = np.array([1.0, -1.0])
+    theta2 = theta2_abs[..., None] * elbow
+    q2 = (np.arctan2(u, w)[..., None] - beta[..., None] * elbow) - ik.psi
+    q3 = theta2 - ik.phi + ik.psi
+    up = np.where(np.abs(u[..., None]) > 1e-12, u[..., None] * (sin_t2[..., None] * elbow) > 0, theta2 < 0)
+    return q1, c1, s1, q2, q3, reachable, theta2_abs, up, rho
+
+
+def _wrist(F, c1, s1, q2, q3):
+    """J4, J5, J6 (N, 2, 2, 2) for R_j1_flange F (3, 3, N) and the arm's q1 (as c1, s1), q2, q3,
+    and |sin q5| (N, 2, 2)."""
+    # Rx(q4) Ry(q5) Rx(q6) = M = Ry(q2 + q3)ᵀ Rz(q1)ᵀ R_j1_flange, entry by entry
+    A0 = [c1 * F[0, j][:, None] + s1 * F[1, j][:, None] for j in range(3)]  # rows of Rz(q1)ᵀ F, (N, 2)
+    A1 = [c1 * F[1, j][:, None] - s1 * F[0, j][:, None] for j in range(2)]
+    A2 = [F[2, j][:, None] for j in range(3)]
+    c23, s23 = np.cos(q2 + q3), np.sin(q2 + q3)
+    M0 = [c23 * A0[j][..., None] - s23 * A2[j][..., None] for j in range(3)]
+    M10, M11 = A1[0][..., None], A1[1][..., None]
+    M20, M21 = (s23 * A0[j][..., None] + c23 * A2[j][..., None] for j in range(2))
+    s5 = np.hypot(M0[1], M0[2])
+    # wrist sign +1 and -1 ("no flip" and "flip" in some order): q5 = atan2(±s5, M00) = ±q5⁺,
+    # q4 = atan2(±M10, ∓M20), so the - branch is q4⁺ turned by half a turn, and with it q6
+    sign = np.array([1.0, -1.0])
+    q5_plus = np.arctan2(s5, M0[0])
+    q5 = q5_plus[..., None] * sign
+    q4_plus = np.arctan2(M10, -M20)
+    h4, h5 = np.hypot(M10, M20), np.hypot(s5, M0[0])  # cos and sin of q4⁺, q5⁺ as ratios
+    c4, s4 = -M20 / h4, M10 / h4
+    # q6 from what is left, Rx(q6) = Ry(q5)ᵀ Rx(q4)ᵀ M: its (2,1) and (1,1) entries
+    n = (s5 / h5) * M0[1] + (M0[0] / h5) * (c4 * M21 - s4 * M11)
+    q6_plus = np.arctan2(n, c4 * M11 + s4 * M21)
+    q4, q6 = _with_half_turn(q4_plus), _with_half_turn(q6_plus)
+    return q4, q5, q6, s5
 
 
 def _with_half_turn(a: np.ndarray) -> np.ndarray:

@@ -101,7 +101,10 @@ def _log_batch(R: np.ndarray) -> np.ndarray:
     precision except near θ = π, where the axis is read from the symmetric part instead:
     (R + Rᵀ)/2 - cos θ I = (1 - cos θ) a aᵀ.
     """
-    v = np.stack([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    v = np.empty((3, R.shape[2]))
+    np.subtract(R[2, 1], R[1, 2], out=v[0])
+    np.subtract(R[0, 2], R[2, 0], out=v[1])
+    np.subtract(R[1, 0], R[0, 1], out=v[2])
     v *= 0.5
     c = 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)
     s = np.sqrt(np.einsum("in,in->n", v, v))
@@ -152,7 +155,7 @@ def _dls(J: np.ndarray, e: np.ndarray, lam2: float) -> np.ndarray:
             y = np.linalg.solve(A.transpose(2, 0, 1), e.T[:, :, None])[:, :, 0].T
         else:
             y = _cholesky_solve(A, e)
-        if not np.all(np.isfinite(y)):
+        if not math.isfinite(y.sum()):  # a NaN or inf anywhere (a sum that overflows only costs the SVD)
             raise np.linalg.LinAlgError
     except np.linalg.LinAlgError:  # λ² lost in J Jᵀ: the same step from the SVD, which needs only σ² + λ² > 0
         U, s, Vt = np.linalg.svd(J.transpose(2, 0, 1), full_matrices=False)
@@ -212,12 +215,14 @@ def _iterate(chain, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, s
     for k in range(max_iter + 1):
         p, R, J = plan.site_jacobians(q, pose)
         e = p_target - p
-        err_pos = np.sqrt(np.einsum("in,in->n", e, e))
+        pos2 = np.einsum("in,in->n", e, e)
+        err_pos = np.sqrt(pos2)
         if pose:
             e_rot = _log_batch(np.einsum("acn,bcn->abn", R_target, R))
-            err_rot = np.sqrt(np.einsum("in,in->n", e_rot, e_rot))
+            rot2 = np.einsum("in,in->n", e_rot, e_rot)
+            err_rot = np.sqrt(rot2)
             e = np.concatenate([e, e_rot])
-            score = np.sqrt(err_pos * err_pos + err_rot * err_rot)
+            score = np.sqrt(pos2 + rot2)  # |e| over all six entries, as the single solve's score
             done = (err_pos < tol) & (err_rot < tol_rot)
         else:
             err_rot, score, done = err_pos, err_pos, err_pos < tol
@@ -230,7 +235,8 @@ def _iterate(chain, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, s
         progress = score < ref_score * keep
         np.copyto(ref_score, score, where=progress)
         np.copyto(ref_iter, k, where=progress)
-        stalled = ~(done | progress) & (k - ref_iter >= stall_iter)
+        # (no target can stall before stall_iter iterations: ref_iter >= 0)
+        stalled = ~(done | progress) & (k - ref_iter >= stall_iter) if k >= stall_iter else np.zeros(idx.size, bool)
         leave = done | stalled if k < max_iter else np.ones(idx.size, bool)
         if leave.any():
             out = idx[leave]
@@ -259,9 +265,9 @@ def _iterate(chain, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, s
         q = q + dq
         for i, low, high in wrap_rows:  # a full-turn hinge past a limit continues from the other end
             row = q[i]
-            row -= (row > high) * (2 * math.pi)
-            row += (row < low) * (2 * math.pi)
-        np.clip(q, lo, hi, out=q)
+            np.subtract(row, 2 * math.pi, out=row, where=row > high)
+            np.add(row, 2 * math.pi, out=row, where=row < low)
+        np.minimum(np.maximum(q, lo, out=q), hi, out=q)  # np.clip(q, lo, hi), without its wrapper's cost
     return IKBatchResult(Q=Q_out, success=why_out == 0, iterations=it_out, residual=res_out,
                          residual_rot=rot_out if pose else None, reason=np.array(REASONS)[why_out], mode=mode)
 

@@ -57,6 +57,9 @@ def _identity(C: np.ndarray) -> bool:
     return bool(C[0, 0] >= 1.0 - 1e-15 and C[1, 1] >= 1.0 - 1e-15 and C[2, 2] >= 1.0 - 1e-15)
 
 
+_EYE3 = np.eye(3)[:, :, None]
+
+
 class ChainPlan:
     """The chain's links, read once into what each step of the recursion must do."""
 
@@ -74,6 +77,7 @@ class ChainPlan:
         self.site_offset = _offset(chain.p_body_site)
         self.R_site = None if _identity(chain.R_body_site) else chain.R_body_site
         self.slides = np.array([j.kind == "slide" for j in chain.joints])
+        self.any_slide = bool(self.slides.any())
         joints = [joint for _, _, joint in self.steps if joint is not None]
         self.q_ref = np.array([[joint[4]] for joint in joints])
         self.any_ref = bool(np.any(self.q_ref))
@@ -90,9 +94,7 @@ class ChainPlan:
         theta = Q - self.q_ref if self.any_ref else Q
         C, S = np.cos(theta), np.sin(theta) * self.signs
         C3, S3 = np.repeat(C[:, None], 3, axis=1), np.repeat(S[:, None], 3, axis=1)  # (n, 3, N): no broadcast per step
-        cols = [np.zeros((3, N)) for _ in range(3)]
-        for c in range(3):
-            cols[c][c] = 1.0
+        cols = list(np.repeat(_EYE3, N, axis=2))  # the identity's columns (its rows: it is symmetric), each (3, N)
         p = np.zeros((3, N))
         W, A = np.empty((self.n, 3, N)), np.empty((self.n, 3, N))  # world axes and axis points
         k = 0
@@ -132,12 +134,13 @@ class ChainPlan:
         J[0] = W[:, 1] * L[:, 2] - W[:, 2] * L[:, 1]
         J[1] = W[:, 2] * L[:, 0] - W[:, 0] * L[:, 2]
         J[2] = W[:, 0] * L[:, 1] - W[:, 1] * L[:, 0]
-        if self.slides.any():
+        if self.any_slide:
             J[:3, self.slides] = np.moveaxis(W[self.slides], 0, 1)
         if not rotation:
             return p, None, J
-        J[3:] = np.moveaxis(W, 0, 1)
-        J[3:, self.slides] = 0.0
+        J[3:] = W.transpose(1, 0, 2)
+        if self.any_slide:
+            J[3:, self.slides] = 0.0
         R = np.empty((3, 3, N))
         R[:, 0], R[:, 1], R[:, 2] = cols
         if self.R_site is not None:

@@ -294,15 +294,24 @@ class BatchOutcome:
     success: int
 
 
-def batched_analytic(analytic: SphericalWristIK, targets: list[np.ndarray], judge: Judge) -> BatchOutcome:
-    """Time ``ik_analytic_batch.solve_batch`` on every target in one call (after a warm-up), then judge it."""
+#: Timed calls of each batched solver (the median is reported).
+BATCH_RUNS = 3
+
+
+def batched_analytic(analytic: SphericalWristIK, targets: list[np.ndarray], judge: Judge,
+                     runs: int = BATCH_RUNS) -> BatchOutcome:
+    """Time ``ik_analytic_batch.solve_batch`` on every target in one call (after a warm-up; the median of
+    ``runs`` calls, as for the batched iterative solver), then judge it."""
     from armbook.ik_analytic_batch import solve_batch
 
     T = np.array(targets)
     solve_batch(analytic, T[:10])
-    started = time.perf_counter()
-    batch = solve_batch(analytic, T)
-    seconds = time.perf_counter() - started
+    times = []
+    for _ in range(runs):
+        started = time.perf_counter()
+        batch = solve_batch(analytic, T)
+        times.append(time.perf_counter() - started)
+    seconds = float(np.median(times))
     success = sum(any(batch.exists[k, j] and judge.reaches(batch.Q[k, j], T_k, "pose") and
                       judge.within_limits(batch.Q[k, j]) for j in range(batch.Q.shape[1]))
                   for k, T_k in enumerate(T))
@@ -325,10 +334,6 @@ class IterativeBatchOutcome:
     @property
     def rate(self) -> float:
         return self.success / self.n if self.n else math.nan
-
-
-#: Timed calls of the batched iterative solver per mode (the median is reported).
-BATCH_RUNS = 3
 
 
 def batched_iterative(chain: KinematicChain, targets: list[np.ndarray], judge: Judge, q0: np.ndarray,

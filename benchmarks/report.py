@@ -12,7 +12,7 @@ import numpy as np
 
 import peers
 from fk_demos_book import NO_DEMO, FKRow, SliderRow
-from ik_bench import (ARMBOOK_DEFAULT, ARMBOOK_FULL, BLOCK, IK_ROWS, LIMIT_SLACK, MAX_ITER, SITE, TOL, TOL_ROT, BatchOutcome,
+from ik_bench import (ARMBOOK_DEFAULT, ARMBOOK_FULL, BATCH_RUNS, BLOCK, IK_ROWS, LIMIT_SLACK, MAX_ITER, SITE, TOL, TOL_ROT, BatchOutcome,
                       IterativeBatchOutcome, Outcome, Profile, Targets)
 
 #: The peers every success goal compares against, and the ones the speed goal names.
@@ -189,8 +189,8 @@ def more_goal_rows(run: Run) -> list[tuple[str, str, bool | None]]:
         fastest = min(iterative, key=lambda p: iterative[p].ms()[0])
         f_us = 1e3 * iterative[fastest].ms()[0]
         ratio = f_us / run.batch.us_per_target
-        rows.append((goal, f"{run.batch.us_per_target:.1f} µs per pose ({run.batch.n:,} poses in one call, "
-                           f"{fmt_pct(run.batch.success, run.batch.n)} solved) vs {fastest} {f_us:.0f} µs: {ratio:.1f}x",
+        rows.append((goal, f"{run.batch.us_per_target:.1f} µs per pose ({run.batch.n:,} poses in one call, median of "
+                           f"{BATCH_RUNS} calls, {fmt_pct(run.batch.success, run.batch.n)} solved) vs {fastest} {f_us:.0f} µs: {ratio:.1f}x",
                      ratio >= ANALYTIC_FACTOR and run.batch.success == run.batch.n))
     else:
         rows.append((goal, "not run" if run.batch is None else "no iterative peer ran in pose mode", None))

@@ -82,7 +82,7 @@ def test_fast_path_with_data_warm_start_and_other_arm():
         np.testing.assert_array_equal(q_fast, data.qpos[:3])  # the answer is left in data by both
 
 
-def test_custom_step_runs_the_readable_loop(arm6):
+def test_custom_step_is_called_with_the_jacobian(arm6):
     model, solver, chain = arm6
     seen = []
 
@@ -93,6 +93,48 @@ def test_custom_step_runs_the_readable_loop(arm6):
     T = chain.fk(np.array([0.3, -0.2, 0.4, 0.1, 0.5, -0.2]))
     solver.solve(T[:3, 3], q0=np.zeros(6), step=step, max_iter=5)
     assert seen and seen[0] == (3, 6)
+
+
+def hooks(chain):
+    """Chapter 9's step hooks (armbook.redundancy), one recording the iterates it is called with."""
+    from armbook.redundancy import RecordingStep, dls_only, naive_bias, projected_bias
+    lo, hi = chain.lower, chain.upper
+    return {"dls_only": lambda: dls_only(0.02), "naive": lambda: naive_bias(lo, hi),
+            "naive, bias outside alpha": lambda: naive_bias(lo, hi, alpha=0.5),
+            "naive k=0.2": lambda: naive_bias(lo, hi, gain=0.2), "projected": lambda: projected_bias(lo, hi),
+            "recorded projected": lambda: RecordingStep(projected_bias(lo, hi))}
+
+
+@pytest.mark.parametrize("mode", ["position", "pose"])
+@pytest.mark.parametrize("name", list(hooks(KinematicChain.from_model(load("arm6")[0], "end_effector"))))
+def test_fast_path_with_a_step_hook_gives_the_readable_loops_iterates(arm6, mode, name):
+    model, solver, chain = arm6
+    make = hooks(chain)[name]
+    for T, q0 in cases(chain, n_reach=12, n_far=3, n_limit=5):
+        target = T[:3, 3] if mode == "position" else T
+        fast_hook, slow_hook = make(), make()
+        fast = solver.solve(target, q0=q0, mode=mode, step=fast_hook, max_iter=120, stall_iter=40)
+        slow = solver.solve(target, q0=q0, mode=mode, step=slow_hook, max_iter=120, stall_iter=40, fast=False)
+        assert_same(fast, slow)
+        if hasattr(slow_hook, "qs"):  # the hook saw the same iterates, and kept arrays of its own
+            assert len(fast_hook.qs) == len(slow_hook.qs)
+            for a, b in zip(fast_hook.qs, slow_hook.qs):
+                np.testing.assert_array_equal(a, b)
+
+
+def test_a_hook_may_keep_the_arrays_it_is_given(arm6):
+    model, solver, chain = arm6
+    kept = []
+
+    def step(J, e, q):
+        kept.append((J, e, q))
+        return np.linalg.pinv(J) @ e
+
+    T = chain.fk(np.array([0.3, -0.2, 0.4, 0.1, 0.5, -0.2]))
+    solver.solve(T[:3, 3], q0=np.zeros(6), step=step, max_iter=5)
+    assert len(kept) >= 2
+    assert not any(np.shares_memory(a[i], b[i]) for a, b in zip(kept, kept[1:]) for i in range(3))
+    assert not np.array_equal(kept[0][1], kept[1][1])
 
 
 def test_fast_must_be_a_bool(arm6):

@@ -44,7 +44,7 @@ from armbook._checks import finite_vector, positive_number, whole_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError, JointRangeError
 from armbook.frames import check_transform
-from armbook.ik_fast import FastIteration
+from armbook.ik_fast import FastIteration, _check_step
 from armbook.joints import check_q
 from armbook.models import check_model
 from armbook.singularity import _damping, dls_step_fast
@@ -165,8 +165,8 @@ class IKSolver:
               step: Step | None = None, fast: bool = True) -> IKResult:
         """Iterate from ``q0`` towards ``target`` (see :func:`solve_ik` for the arguments).
 
-        Without a ``step`` hook this runs :class:`armbook.ik_fast.FastIteration`, which gives the
-        same iterates as the loop below with less overhead; ``fast=False`` runs the loop below,
+        This runs :class:`armbook.ik_fast.FastIteration` (with or without a ``step`` hook), which
+        gives the same iterates as the loop below with less overhead; ``fast=False`` runs the loop below,
         the readable version (chapter 8's), which the tests compare with the fast one.
         """
         p_target, R_target = self._target(target, mode)
@@ -180,9 +180,10 @@ class IKSolver:
             raise InputTypeError(f"fast must be True or False, got {fast!r}")
         arm = self.arm if data is None else self.arm.with_data(data)
         q = self._start(q0, arm, warm=data is not None)
-        if step is None and fast:
+        if fast:
             q, reason, k, err_pos, err_rot, history, history_rot = self._fast.run(
-                arm, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, stall_iter, max_step, 1 - STALL_PROGRESS)
+                arm, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, stall_iter, max_step, 1 - STALL_PROGRESS,
+                step)
             return self._result(arm, q, reason, k, p_target, R_target, err_pos, err_rot, history, history_rot, mode)
         progress = _Progress(stall_iter)
         reason, k = "max_iter", 0
@@ -240,8 +241,7 @@ class IKSolver:
         solve = (lambda J_: dls_step_fast(J_, e, lam)) if step is None else (lambda J_: np.asarray(step(J_, e, q.copy()), dtype=float))
         dq = solve(J)
         for _ in range(2):
-            if dq.shape != q.shape or not np.all(np.isfinite(dq)):
-                raise InputValueError(f"the step must be a finite vector of {q.size} joint changes, got {dq!r}")
+            _check_step(dq, q)
             if not (self._can_hold & ((q <= self.lower) | (q >= self.upper))).any():
                 break  # no joint on a limit: nothing to hold (the usual case, checked in one step)
             held = self.limited & (((q <= self.lower) & (dq < 0)) | ((q >= self.upper) & (dq > 0))) & ~self.wraps

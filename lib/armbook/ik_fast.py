@@ -15,7 +15,10 @@ computed differently, only with less overhead:
   when some joint touches a limit: otherwise q + Δq is already inside every range, and
   the readable loop's clip would leave it unchanged. When a joint does touch one, the solver's
   own ``_step`` and ``_advance`` run, so that logic exists once;
-* the error history and the stall test are plain Python floats.
+* the error history and the stall test are plain Python floats;
+* with a ``step=`` hook (chapter 9's biases) only the step differs: the solver's own ``_step``
+  calls the hook, with its checks and clamping, on copies of J and e (a hook may keep them,
+  as :class:`armbook.redundancy.RecordingStep` does), and the rest of the loop stays fast.
 
 Units as in :mod:`armbook.ik`: m, rad.
 """
@@ -27,7 +30,14 @@ import math
 import mujoco
 import numpy as np
 
+from armbook.errors import InputValueError
 from armbook.singularity import _dls_step_svd
+
+
+def _check_step(dq: np.ndarray, q: np.ndarray) -> None:
+    """A step (from a hook) must be a finite vector with one change per joint."""
+    if dq.shape != q.shape or not np.all(np.isfinite(dq)):
+        raise InputValueError(f"the step must be a finite vector of {q.size} joint changes, got {dq!r}")
 
 
 class FastIteration:
@@ -56,8 +66,10 @@ class FastIteration:
     def _touches(self, q: np.ndarray) -> bool:
         return not all(lo < x < hi for lo, x, hi in zip(self.lo, q.tolist(), self.hi))
 
-    def run(self, arm, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, stall_iter, max_step, keep):
-        """Iterate from q (a valid start) as the readable loop does; ``keep`` = 1 - STALL_PROGRESS.
+    def run(self, arm, q, p_target, R_target, lam, alpha, tol, tol_rot, max_iter, stall_iter, max_step, keep,
+            hook=None):
+        """Iterate from q (a valid start) as the readable loop does; ``keep`` = 1 - STALL_PROGRESS;
+        ``hook``: the solver's ``step=`` hook, or None for its own DLS step.
 
         Returns (q, reason, k, err_pos, err_rot, history, history_rot): the answer (the best
         configuration met unless converged), "converged" / "stalled" / "max_iter", the last
@@ -112,7 +124,12 @@ class FastIteration:
                 break
             # 2. the step: J into its buffer, then DLS by Cholesky (dls_step_fast's arithmetic)
             arm.jacobian_into(J)
-            if held_possible:  # a joint on a limit: the readable step, with its clamping
+            if hook is not None and not held_possible:  # no joint on a limit: nothing to clamp, only the check
+                step = np.asarray(hook(J.copy(order="K"), e.copy(), q.copy()), dtype=float)  # arrays of its own
+                _check_step(step, q)
+            elif hook is not None:  # the readable step around the hook, with its clamping
+                step = solver._step(J.copy(order="K"), e.copy(), q, lam, hook)
+            elif held_possible:  # a joint on a limit: the readable step, with its clamping
                 step = solver._step(J, e, q, lam, None)
             else:
                 np.matmul(J, J.T, out=A)

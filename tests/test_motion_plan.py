@@ -257,3 +257,42 @@ def test_path_profile_of_a_refused_plan_is_refused(planner):
     with pytest.raises(ArmbookError, match="the plan failed"):
         path_profile(planner, plan)
     assert isinstance(plan, Plan) and plan.duration == 0.0
+
+
+def _key_configurations_afresh(planner, task, q_start):
+    """The readable search: every yaw pair's seven poses solved afresh, every σ_min recomputed."""
+    from armbook.grasp import KEY_POSES, grasp_yaws
+    best, failure = None, None
+    for grasp_yaw in grasp_yaws(task.block_yaw):
+        for place_yaw in grasp_yaws(task.place_yaw):
+            poses = key_poses(task, grasp_yaw, place_yaw)
+            results = {name: planner.ik.solve(T, q_hint=q_start) for name, T in poses.items()}
+            first = planner._linked_group(results, LINKED[0], q_start)
+            if isinstance(first, str):
+                failure = failure or first
+                continue
+            second = planner._linked_group(results, LINKED[1], first[2][-1])
+            if isinstance(second, str):
+                failure = failure or second
+                continue
+            cost = first[0] + second[0]
+            if best is None or cost < best[0]:
+                key_q = dict(zip(LINKED[0] + LINKED[1], first[2] + second[2]))
+                best = (cost, {n: key_q[n] for n in KEY_POSES}, (first[1], second[1]), grasp_yaw, place_yaw, poses)
+    return best if best is not None else failure
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_key_configurations_solve_each_pose_once_with_the_same_answer(planner, arm, seed):
+    task = random_task(seed)
+    tasks = [task, BlockTask((0.05, 0.0), 0.3, (-0.35, 0.05), 0.0), BlockTask((-0.9, 0.0), 0.3, (-0.35, 0.05), 0.0)]
+    for t in tasks if seed == 0 else [task]:
+        fast, slow = planner.key_configurations(t, arm.q), _key_configurations_afresh(planner, t, arm.q)
+        assert planner._usable_memo is None
+        if isinstance(slow, str):
+            assert fast == slow
+            continue
+        assert fast[0] == slow[0] and fast[2:5] == slow[2:5]
+        for name in slow[1]:
+            np.testing.assert_array_equal(fast[1][name], slow[1][name])
+            np.testing.assert_array_equal(fast[5][name], slow[5][name])

@@ -109,6 +109,7 @@ class PickPlacePlanner:
         self.ik = SphericalWristIK(arm.model, arm.site)
         self.solver = IKSolver(arm.model, arm.site, list(arm.names))
         self.bias = projected_bias(self.arm.lower, self.arm.upper, gain=CENTRE_GAIN, lam=IK_DAMPING)
+        self._usable_memo: dict | None = None
 
     # --- 1. key configurations --------------------------------------------------------------------
 
@@ -118,7 +119,13 @@ class PickPlacePlanner:
         return sigma_min(self.arm.twist_jacobian())
 
     def _usable(self, solution: Solution) -> bool:
-        return solution.within_limits and self.sigma_min_at(solution.q) >= SIGMA_MIN_SAFE
+        memo = self._usable_memo  # while key_configurations runs: one answer, one σ_min (None: not kept)
+        if memo is not None and id(solution) in memo:
+            return memo[id(solution)][1]
+        usable = solution.within_limits and self.sigma_min_at(solution.q) >= SIGMA_MIN_SAFE
+        if memo is not None:
+            memo[id(solution)] = (solution, usable)  # the solution kept alive, so that its id stays its own
+        return usable
 
     def _branch_path(self, results: dict[str, AnalyticIK], names, branch: str, q_from: np.ndarray):
         """The key configurations of ``names`` on one branch, each the nearest alias to the one before, or None."""
@@ -148,25 +155,46 @@ class PickPlacePlanner:
         return best if best is not None else _why_no_branch(results, names, self)
 
     def key_configurations(self, task: BlockTask, q_start: np.ndarray):
-        """(key q by name, branches, grasp yaw, place yaw) with the least joint motion, or a failure sentence."""
+        """(key q by name, branches, grasp yaw, place yaw) with the least joint motion, or a failure sentence.
+
+        The 16 yaw pairs share their poses (the pick poses depend on the grasp yaw only, the place
+        poses on the place yaw only): each distinct pose is solved once, each answer's σ_min is
+        computed once and the pick group's branch is chosen once per grasp yaw; the same
+        computations as solving every pair afresh, done once.
+        """
         best, failure = None, None
-        for grasp_yaw in grasp_yaws(task.block_yaw):
-            for place_yaw in grasp_yaws(task.place_yaw):
-                poses = key_poses(task, grasp_yaw, place_yaw)
-                results = {name: self.ik.solve(T, q_hint=q_start) for name, T in poses.items()}
-                first = self._linked_group(results, LINKED[0], q_start)
-                if isinstance(first, str):
-                    failure = failure or first
-                    continue
-                second = self._linked_group(results, LINKED[1], first[2][-1])
-                if isinstance(second, str):
-                    failure = failure or second
-                    continue
-                cost = first[0] + second[0]
-                if best is None or cost < best[0]:
-                    key_q = dict(zip(LINKED[0] + LINKED[1], first[2] + second[2]))
-                    best = (cost, {n: key_q[n] for n in KEY_POSES}, (first[1], second[1]), grasp_yaw, place_yaw, poses)
+        solved, picks = {}, {}
+        self._usable_memo = {}
+        try:
+            for grasp_yaw in grasp_yaws(task.block_yaw):
+                for place_yaw in grasp_yaws(task.place_yaw):
+                    poses = key_poses(task, grasp_yaw, place_yaw)
+                    results = {name: self._solve_once(solved, T, q_start) for name, T in poses.items()}
+                    if grasp_yaw not in picks:
+                        picks[grasp_yaw] = self._linked_group(results, LINKED[0], q_start)
+                    first = picks[grasp_yaw]
+                    if isinstance(first, str):
+                        failure = failure or first
+                        continue
+                    second = self._linked_group(results, LINKED[1], first[2][-1])
+                    if isinstance(second, str):
+                        failure = failure or second
+                        continue
+                    cost = first[0] + second[0]
+                    if best is None or cost < best[0]:
+                        key_q = dict(zip(LINKED[0] + LINKED[1], first[2] + second[2]))
+                        best = (cost, {n: key_q[n] for n in KEY_POSES}, (first[1], second[1]), grasp_yaw, place_yaw,
+                                poses)
+        finally:
+            self._usable_memo = None
         return best if best is not None else failure
+
+    def _solve_once(self, solved: dict, T: np.ndarray, q_start: np.ndarray) -> AnalyticIK:
+        """The closed-form answers for the pose T from q_start, solved at its first appearance in ``solved``."""
+        key = T.tobytes()
+        if key not in solved:
+            solved[key] = self.ik.solve(T, q_hint=q_start)
+        return solved[key]
 
     # --- 2. and 3. the motions between them ---------------------------------------------------------
 

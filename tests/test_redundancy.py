@@ -260,6 +260,29 @@ def test_arm6_self_motion_holds_the_tool(arm):
     assert path.Q.shape == (101, 6)
 
 
+@pytest.mark.parametrize("which", ["planar", "arm"])
+def test_settle_fast_path_gives_the_readable_loops_q(planar, arm, which):
+    """settle's fast loop against its readable one, to the last bit: random starts, starts on a
+    joint limit (the held-joint and shortened-step branches), with and without the correction."""
+    _, chain, task = planar if which == "planar" else arm
+    rng = np.random.default_rng(16)
+    starts = list(chain.sample_q(4, rng))
+    for q in chain.sample_q(4, rng):
+        on = rng.random(task.n) < 0.5
+        q[on] = np.where(rng.random(on.sum()) < 0.5, task.lower[on], task.upper[on])
+        starts.append(q)
+    for q in starts:
+        for kw in (dict(), dict(correct=False), dict(normalise=True), dict(gain=0.3)):
+            fast, slow = task.settle(q, steps=60, **kw), task.settle(q, steps=60, fast=False, **kw)
+            np.testing.assert_array_equal(fast, slow)
+
+
+def test_settle_fast_must_be_a_bool(planar):
+    import armbook.errors
+    with pytest.raises(armbook.errors.InputTypeError, match="fast"):
+        planar[2].settle(np.zeros(3), fast=1)
+
+
 def test_settle_centres_in_the_null_space_and_holds_the_tip(planar):
     _, chain, task = planar
     rng = np.random.default_rng(6)

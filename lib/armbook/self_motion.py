@@ -29,6 +29,8 @@ from armbook.joints import check_q
 from armbook.redundancy import (
     CENTRE_GAIN,
     RANK_RCOND,
+    _centring_bias,
+    _projector,
     joint_centring_bias,
     nullspace_projector,
 )
@@ -205,7 +207,7 @@ class SelfMotion:
         return SelfMotionPath(s, Q, drift, self.tip(q_start), (stop_b, stop_f), correct, h)
 
     def settle(self, q_start, gain: float = CENTRE_GAIN, steps: int = 200, *, correct: bool = True,
-               normalise: bool = False) -> np.ndarray:
+               normalise: bool = False, fast: bool = True) -> np.ndarray:
         """Keep centring the joints in the null space with the tip held: ``steps`` times
         q ← q + N(q) b(q), b = k (q_c - q), each followed by a :meth:`correct` step.
 
@@ -214,13 +216,20 @@ class SelfMotion:
         a step that would carry a joint past its limit is shortened so that the joint stops on
         it, and a joint on a limit that the step pushes outwards is held (its column of J is
         zeroed, N recomputed, and the other joints do the null-space motion without it).
+
+        ``fast=True`` runs :meth:`_settle_fast`, the same arithmetic without the per-step input
+        checks; ``fast=False`` the loop below, the readable version the tests compare it with.
         """
         q, _ = check_q(self.joints, q_start, name="q_start")
         gain = positive_number("gain", gain)
         steps = whole_number("steps", steps)
         if steps > MAX_STEPS:
             raise InputValueError(f"steps must be at most {MAX_STEPS:,}, got {steps:,}")
+        if not isinstance(fast, bool):
+            raise InputTypeError(f"fast must be True or False, got {fast!r}")
         p_hold = self.tip(q)
+        if fast:
+            return self._settle_fast(q, p_hold, gain, steps, correct, normalise)
         for _ in range(steps):
             b = joint_centring_bias(q, self.lower, self.upper, gain, normalise=normalise)
             J = self.jacobian(q)
@@ -243,4 +252,40 @@ class SelfMotion:
             if correct:
                 q = self.correct(q, p_hold, frozen=frozen)
             q = np.where(self.limited, np.clip(q, self.lower, self.upper), q)
+        return q
+
+    def _settle_fast(self, q, p_hold, gain, steps, correct, normalise) -> np.ndarray:
+        """:meth:`settle`'s loop on checked inputs: the same operations in the same order, the same
+        bits, without re-checking q, J and p_hold at every step (and one kinematics pass for the
+        correction's J and tip instead of two, at the same q)."""
+        lower, upper, limited, n, rcond = self.lower, self.upper, self.limited, self.n, self.rcond
+        arm, task = self.arm, self._task
+
+        def jacobian(q):  # :meth:`jacobian` without its check; leaves the arm at q
+            arm.update_unchecked(q)
+            return task(arm.site_jacobian()[0].T).T.copy()
+
+        for _ in range(steps):
+            b = _centring_bias(q, lower, upper, gain, normalise)
+            J = jacobian(q)
+            frozen = np.zeros(n, dtype=bool)
+            for _ in range(n):
+                J_free = J.copy()
+                J_free[:, frozen] = 0.0
+                dq = _projector(J_free, rcond) @ b
+                dq[frozen] = 0.0
+                pushed = limited & ~frozen & (((q <= lower) & (dq < 0)) | ((q >= upper) & (dq > 0)))
+                if not pushed.any():
+                    break
+                frozen |= pushed
+            with np.errstate(divide="ignore", invalid="ignore"):
+                room = np.where(dq > 0, (upper - q) / dq, np.where(dq < 0, (lower - q) / dq, np.inf))
+            room = np.where(limited, room, np.inf)
+            dq = dq * min(1.0, float(room.min()))
+            q = q + dq
+            if correct:  # :meth:`correct`, one iteration
+                J = jacobian(q)
+                J[:, frozen] = 0.0
+                q = q + np.linalg.pinv(J, rcond=1e-8) @ (p_hold - task(arm.site_position()))
+            q = np.where(limited, np.clip(q, lower, upper), q)
         return q

@@ -91,6 +91,18 @@ def test_slides_general_axes_anchors_and_ref_angles():
         assert np.abs(T[:3, 3] - p).max() < 1e-12 and np.abs(T[:3, :3] - R).max() < 1e-12
 
 
+@pytest.mark.parametrize("name, site", [("arm6", "end_effector"), ("planar_3link", "tip"), ("planar_2link", "tip"),
+                                        ("slider", "tool")])
+def test_fast_fk_gives_the_readable_loops_bits(name, site):
+    """KinematicChain.fk's default fast path against its readable loop (fast=False), to the last bit."""
+    model = mujoco.MjModel.from_xml_string(SLIDER_XML) if name == "slider" else load(name)[0]
+    chain = KinematicChain.from_model(model, site)
+    for q in chain.sample_q(400, np.random.default_rng(17)):
+        np.testing.assert_array_equal(chain.fk(q), chain.fk(q, fast=False))
+    with pytest.raises(TypeError, match="fast"):
+        chain.fk(chain.sample_q(1, RNG)[0], fast=1)
+
+
 def test_bad_input(arm6):
     _, _, chain = arm6
     with pytest.raises(ValueError, match="expected 6"):

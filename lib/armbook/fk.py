@@ -10,13 +10,14 @@ these transforms in order, exactly the recursion MuJoCo's ``mj_kinematics`` perf
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import mujoco
 import numpy as np
 
-from armbook._checks import instance
+from armbook._checks import finite_vector, instance
 from armbook.arm import ArmState
-from armbook.errors import InputValueError
+from armbook.errors import InputTypeError, InputValueError
 from armbook.frames import make_transform
 from armbook.joints import (
     Joint,
@@ -27,7 +28,7 @@ from armbook.joints import (
     sample_q,
 )
 from armbook.models import check_data, check_model, names, site_id
-from armbook.so3 import quat_to_mat, rot_axis
+from armbook.so3 import quat_to_mat, rot_axis, skew
 
 
 @dataclass(frozen=True)
@@ -106,13 +107,18 @@ class KinematicChain:
     def upper(self) -> np.ndarray:
         return joint_limits(list(self.joints))[1]
 
-    def fk(self, q) -> np.ndarray:
+    def fk(self, q, *, fast: bool = True) -> np.ndarray:
         """T_world_site (4x4, m) for one joint vector q (rad / m), by chained homogeneous transforms.
 
         q must lie inside the joint ranges (JointRangeError otherwise); :meth:`fk_batch` with
-        ``check_limits=False`` computes FK for the arm without limits.
+        ``check_limits=False`` computes FK for the arm without limits. ``fast=False`` runs the
+        readable loop below; the default, :meth:`_fk_fast`, gives the same bits (tested).
         """
         q, _ = check_q(list(self.joints), q)
+        if fast is True:
+            return self._fk_fast(q)
+        if fast is not False:
+            raise InputTypeError(f"fast must be True or False, got {fast!r}")
         T = np.eye(4)
         k = 0
         for link in self.links:
@@ -128,6 +134,45 @@ class KinematicChain:
                 T_joint = make_transform(np.eye(3), link.axis * value)
             T = T @ T_joint
         return T @ make_transform(self.R_body_site, self.p_body_site)
+
+    @cached_property
+    def _fk_pieces(self) -> tuple[list, np.ndarray]:
+        """What :meth:`fk` builds again for every q, built once by the same calls: per link its fixed
+        transform, and for a hinge the anchor shifts and K = [a]×, K² of :func:`armbook.so3.rot_axis`."""
+        pieces = []
+        for link in self.links:
+            fixed = make_transform(link.R_parent_body, link.p_parent_body)
+            if link.joint is None:
+                pieces.append((fixed, None, None))
+            elif link.kind == "hinge":
+                a = finite_vector("axis", link.axis, 3)
+                K = skew(a / np.linalg.norm(a))
+                pieces.append((fixed, "hinge", (link.q_ref, make_transform(np.eye(3), link.anchor), K, K @ K,
+                                                make_transform(np.eye(3), -link.anchor))))
+            else:
+                pieces.append((fixed, "slide", (link.q_ref, link.axis)))
+        return pieces, make_transform(self.R_body_site, self.p_body_site)
+
+    def _fk_fast(self, q: np.ndarray) -> np.ndarray:
+        """:meth:`fk`'s product for a checked q, the same operations in the same order, the fixed pieces reused."""
+        pieces, site = self._fk_pieces
+        T = np.eye(4)
+        k = 0
+        for fixed, kind, joint in pieces:
+            T = T @ fixed
+            if kind is None:
+                continue
+            value = float(q[k] - joint[0])
+            k += 1
+            T_joint = np.eye(4)
+            if kind == "hinge":
+                _, shift, K, K2, unshift = joint
+                T_joint[:3, :3] = np.eye(3) + np.sin(value) * K + (1.0 - np.cos(value)) * K2
+                T_joint = shift @ T_joint @ unshift
+            else:
+                T_joint[:3, 3] = joint[1] * value
+            T = T @ T_joint
+        return T @ site
 
     def fk_batch(self, Q, *, check_limits: bool = True, with_rotation: bool = False):
         """Site positions for many joint vectors at once: Q (N, n) -> p_world (N, 3) in m.

@@ -180,8 +180,10 @@ def collision_flags(model: mujoco.MjModel, data: mujoco.MjData, chain: Kinematic
     for k, q in enumerate(Q):
         arm.update_unchecked(q)
         mujoco.mj_collision(model, data)
-        for c in data.contact[: data.ncon]:
-            b1, b2 = int(geom_body[c.geom1]), int(geom_body[c.geom2])
+        if not data.ncon:
+            continue
+        contacts = data.contact  # the bodies of both geoms of every contact, read as arrays, not contact by contact
+        for b1, b2 in zip(geom_body[contacts.geom1].tolist(), geom_body[contacts.geom2].tolist()):
             if b1 in ignored or b2 in ignored:
                 continue
             if b1 == 0 or b2 == 0:

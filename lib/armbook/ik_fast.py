@@ -36,7 +36,7 @@ from armbook.singularity import _dls_step_svd
 
 def _check_step(dq: np.ndarray, q: np.ndarray) -> None:
     """A step (from a hook) must be a finite vector with one change per joint."""
-    if dq.shape != q.shape or not np.all(np.isfinite(dq)):
+    if dq.shape != q.shape or not all(map(math.isfinite, dq.ravel().tolist())):  # a few floats: faster than np.isfinite
         raise InputValueError(f"the step must be a finite vector of {q.size} joint changes, got {dq!r}")
 
 

@@ -33,10 +33,12 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-
-import nbformat
+from typing import TYPE_CHECKING
 
 from armbook import live
+
+if TYPE_CHECKING:
+    import nbformat
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS_DIR = REPO_ROOT / "notebooks"
@@ -139,6 +141,8 @@ def toctree(chapters: list[str]) -> str:
 
 def prepare_sources(notebooks: list[Path], src: Path) -> list[str]:
     """Write the notebooks, ready for Sphinx, into ``src``; return the chapters' document names."""
+    import nbformat  # here, not at import time: the front page imports this module for book_notebooks
+
     chapters = [p.stem for p in notebooks if p.stem != FRONT_PAGE]
     front = None
     for path in notebooks:

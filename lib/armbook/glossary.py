@@ -17,6 +17,7 @@ path such as ``"armbook.ik.solve_ik"``, or ``"armbook.fk.KinematicChain.fk"`` fo
 from __future__ import annotations
 
 import importlib
+import json
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -272,10 +273,9 @@ def resolve(dotted: str):
 
 
 def _notebook_text(path: Path) -> str:
-    import nbformat
-
-    nb = nbformat.read(path, as_version=4)
-    return "\n".join(cell.source for cell in nb.cells)
+    """Every cell's source, joined; the .ipynb read as plain JSON (nbformat's import costs a kernel a second)."""
+    nb = json.loads(Path(path).read_text(encoding="utf-8"))
+    return "\n".join("".join(c["source"]) if isinstance(c["source"], list) else c["source"] for c in nb["cells"])
 
 
 @dataclass(frozen=True)

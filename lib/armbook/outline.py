@@ -13,12 +13,11 @@ structure it reads.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
-
-import nbformat
 
 from armbook.export import book_notebooks
 
@@ -56,17 +55,25 @@ class ChapterOutline:
         return MINUTES_PER_EXERCISE * (len(self.exercises) + len(self.write_it_yourself))
 
 
+def notebook_sources(path: Path | str, cell_type: str | None = None) -> list[str]:
+    """The source of every cell (or every ``cell_type`` cell) of a v4 ``.ipynb``, read as plain JSON:
+    the strings nbformat.read gives, without importing nbformat (a second of a fresh kernel's time)."""
+    nb = json.loads(Path(path).read_text(encoding="utf-8"))
+    return ["".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+            for c in nb["cells"] if cell_type is None or c["cell_type"] == cell_type]
+
+
 def chapter_outline(path: Path | str) -> ChapterOutline:
     """Read the outline of one notebook (``path`` to its ``.ipynb``)."""
     path = Path(path)
-    cells = [c for c in nbformat.read(path, as_version=4).cells if c.cell_type == "markdown"]
-    text = "\n".join(c.source for c in cells)
+    sources = notebook_sources(path, "markdown")
+    text = "\n".join(sources)
     title = next((line[2:].strip() for line in text.splitlines() if line.startswith("# ")), path.stem)
     core = []
-    for cell in cells:
-        if DEEP_DIVE.search(cell.source):
+    for source in sources:
+        if DEEP_DIVE.search(source):
             break
-        core.append(_FOLDED.sub("", cell.source))
+        core.append(_FOLDED.sub("", source))
     return ChapterOutline(
         notebook=path.name,
         title=title,

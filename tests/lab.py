@@ -159,25 +159,44 @@ class LabPage:
         self.page.on("console", lambda m: self.console_errors.append(m.text) if m.type == "error" else None)
         self.page.on("pageerror", lambda e: self.page_errors.append(str(e)))
 
+    def stored(self) -> tuple[int, int]:
+        """(code cells, live widget outputs) of the stored notebook: what a finished Run All must show."""
+        cells = json.loads((REPO / "notebooks" / self.notebook).read_text(encoding="utf-8"))["cells"]
+        code = [c for c in cells if c["cell_type"] == "code"]
+        widgets = sum("application/vnd.jupyter.widget-view+json" in o.get("data", {}) for c in code for o in c["outputs"])
+        return len(code), widgets
+
     def run_all(self, timeout_s: float = 300) -> float:
-        """Open the notebook, wait for the kernel, run all cells; returns the seconds it took."""
+        """Open the notebook, wait for the kernel, run all cells; returns the seconds it took.
+
+        Done means: as many code cells as the stored notebook has, every one numbered (none waiting
+        or running, "[*]"), and as many live widget outputs as the stored notebook holds. Counting
+        against the stored notebook keeps a half-loaded page (no prompts yet, or the cells of a
+        reloaded paired file not yet attached) from passing for a finished run.
+        """
         page = self.page
+        n_code, n_widgets = self.stored()
         page.goto(f"{self.url}/lab/tree/{self.notebook}?token={TOKEN}&reset")  # a fresh workspace: this tab only
         page.wait_for_selector(".jp-NotebookPanel .jp-Cell", timeout=120_000)
+        page.wait_for_function("n => document.querySelectorAll('.jp-CodeCell .jp-InputArea-prompt').length === n",
+                               arg=n_code, timeout=120_000)
         page.locator(".jp-StatusBar-TextItem", has_text="Idle").first.wait_for(timeout=120_000)
         # Clear the stored outputs first, so that every prompt shows "[ ]" until its cell has run.
         page.locator(".lm-MenuBar-item", has_text="Edit").first.click()
         page.locator(".lm-Menu-item:not(.lm-mod-disabled)", has_text="Clear Outputs of All Cells").first.click()
         page.wait_for_function("""() => !Array.from(document.querySelectorAll('.jp-CodeCell .jp-InputArea-prompt'))
-                                         .some(e => /\\[\\d+\\]/.test(e.textContent))""", timeout=30_000)
+                                         .some(e => /\\[\\d+\\]/.test(e.textContent))
+                                       && document.querySelectorAll('.jp-CodeCell .jp-OutputArea-output').length === 0""",
+                               timeout=30_000)
         t0 = time.perf_counter()
         page.locator(".lm-MenuBar-item", has_text="Run").first.click()
         page.locator(".lm-Menu-item:not(.lm-mod-disabled)", has_text="Run All Cells").first.click()
-        # every cell has been given a number and none is waiting or running ("[*]")
-        page.wait_for_function(  # a notebook without code cells (the front page) is done at once
-            """() => { const p = Array.from(document.querySelectorAll('.jp-CodeCell .jp-InputArea-prompt'));
-                       return p.every(e => /\\[\\d+\\]/.test(e.textContent)); }""",
-            timeout=int(timeout_s * 1000), polling=250)
+        page.wait_for_function(
+            """([nCode, nWidgets]) => {
+                 const p = Array.from(document.querySelectorAll('.jp-CodeCell .jp-InputArea-prompt'));
+                 const w = document.querySelectorAll('.jp-OutputArea-output:has(> .jupyter-widgets)').length;
+                 return p.length === nCode && p.every(e => /\\[\\d+\\]/.test(e.textContent)) && w >= nWidgets; }""",
+            arg=[n_code, n_widgets], timeout=int(timeout_s * 1000), polling=250)
         return time.perf_counter() - t0
 
     def cell_errors(self) -> list[str]:

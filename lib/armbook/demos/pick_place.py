@@ -166,7 +166,6 @@ class PickPlacePanel:
         """The recorded run at time t (s): view, readout and (``plots``) the plots' cursor."""
         task = self.task()
         if self.result is None:
-            mujoco.mj_resetDataKeyframe(self.sim.model, self.shown.data, 0)
             self.shown.go_to_keyframe("home")
             yaw = task.block_yaw
             self.shown.set_free_joint("block_free", task.block_centre, [math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)])

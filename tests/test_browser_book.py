@@ -1,7 +1,9 @@
 """The exported HTML book in a real browser, opened from disk with the network off.
 
-Every page: no console errors, no failed requests, every image loaded, the equations typeset,
-and each pre-rendered scrubber showing a different frame when it is moved. Where a live view
+Every page, in English and in Chinese: no console errors, no failed requests, every image loaded,
+the equations typeset, and each pre-rendered scrubber showing a different frame when it is moved.
+Chinese pages also draw every character with a real glyph (no missing-glyph boxes), and the
+language switch leads to the same chapter in the other language and back. Where a live view
 runs (tests/test_live_html.py), its scrubbers are folded under it; the scrubber tests unfold
 them first, as a reader does by clicking "Pre-rendered frames".
 """
@@ -18,7 +20,11 @@ from armbook.export import book_notebooks, build_book, page_name
 from browser import CHROMIUM_ARGS, require_browser
 
 NOTEBOOK_OF = {page_name(p): p for p in book_notebooks()}
+NOTEBOOK_OF.update({f"zh/{page_name(p)}": p.parent / "zh" / p.name for p in book_notebooks()
+                    if (p.parent / "zh" / p.name).is_file()})
 PAGES = list(NOTEBOOK_OF)
+ENGLISH_PAGES = [n for n in PAGES if not n.startswith("zh/")]
+CHINESE_PAGES = [n for n in PAGES if n.startswith("zh/")]
 
 
 @pytest.fixture(scope="module")
@@ -47,12 +53,17 @@ def open_page(context, url):
     page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
     page.on("requestfailed", lambda r: problems.append(f"failed request: {r.url}"))
     page.goto(url)
+    settle(page)
+    return page, problems
+
+
+def settle(page) -> None:
+    """Wait until the page has loaded, typeset its math and started its live views."""
     page.wait_for_load_state("load")
     if page.locator('script[src*="mathjax/MathJax.js"]').count():  # Sphinx loads MathJax where there is math
         page.wait_for_selector("body[data-mathjax-done]", timeout=60_000)
     page.wait_for_function("() => Array.from(document.querySelectorAll('.armbook-live'))"
                            ".every(r => r.dataset.state !== 'pending')", timeout=60_000)  # live views started
-    return page, problems
 
 
 def unfold_scrubbers(page) -> None:
@@ -99,15 +110,18 @@ def test_every_scrubber_changes_frame_when_moved(book, offline_context, name):
     page.close()
 
 
-def test_navigation_links_follow_reading_order(book):
-    chapters = [n for n in PAGES if n != "index.html"]
-    index = (book / "index.html").read_text()
+@pytest.mark.parametrize("edition", ["", "zh/"])
+def test_navigation_links_follow_reading_order(book, edition):
+    folder = book / edition
+    chapters = [n[len(edition):] for n in PAGES if n.startswith(edition) and n[len(edition):] != "index.html"
+                and "/" not in n[len(edition):]]
+    index = (folder / "index.html").read_text()
     for name in chapters:
         assert f'href="{name}"' in index
     order = ["index.html", *chapters]
     for before, after in zip(order, order[1:]):
-        assert re.search(rf'<link rel="next"[^>]*href="{after}"', (book / before).read_text()), f"{before} -> {after}"
-        assert re.search(rf'<link rel="prev"[^>]*href="{before}"', (book / after).read_text()), f"{after} <- {before}"
+        assert re.search(rf'<link rel="next"[^>]*href="{after}"', (folder / before).read_text()), f"{before} -> {after}"
+        assert re.search(rf'<link rel="prev"[^>]*href="{before}"', (folder / after).read_text()), f"{after} <- {before}"
 
 
 def test_search_works_from_disk(book, offline_context):
@@ -206,8 +220,74 @@ def test_printed_markdown_reads_as_tables_not_as_markup(book, offline_context, n
     assert not re.search(r"<br>|<[a-z]+>|&[a-z]+;|&#", text), f"{name}: markup shown as text"
     expected = printed_markdown_tables(NOTEBOOK_OF[name])
     assert page.locator("main table").count() >= expected, f"{name}: {expected} printed tables, fewer rendered"
-    if name == "index.html":
+    if name in ("index.html", "zh/index.html"):
         rows = page.locator("main table").first.locator("tbody tr").count()
-        assert rows == len(PAGES) - 1, f"the learning map has {rows} rows for {len(PAGES) - 1} chapters"
+        assert rows == len(ENGLISH_PAGES) - 1, f"the learning map has {rows} rows for {len(ENGLISH_PAGES) - 1} chapters"
     assert problems == []
     page.close()
+
+
+# --- the Chinese edition ----------------------------------------------------------------------------
+
+#: Draws characters with the page's own font stack and compares each with the box a font draws for
+#: a character it lacks (two unassigned code points, which must look alike: the detector's own check).
+GLYPH_CHECK = """() => {
+    const article = document.querySelector("article") || document.body;
+    const chars = Array.from(new Set(article.innerText.match(/[\\u3400-\\u9fff\\u3000-\\u303f\\uff00-\\uffef]/g) || []));
+    const family = getComputedStyle(article.querySelector("p") || article).fontFamily;
+    const canvas = document.createElement("canvas");
+    canvas.width = canvas.height = 48;
+    const g = canvas.getContext("2d", {willReadFrequently: true});
+    const draw = (ch) => {
+        g.clearRect(0, 0, 48, 48);
+        g.font = `36px ${family}`;
+        g.fillText(ch, 4, 40);
+        return g.getImageData(0, 0, 48, 48).data.join(",");
+    };
+    const box = draw("\\u{10FFFD}");
+    return {family, count: chars.length, tofu: chars.filter((ch) => draw(ch) === box),
+            detector: {same_box: draw("\\u{10FFFC}") === box, latin_differs: draw("A") !== box}};
+}"""
+
+
+@pytest.mark.parametrize("name", CHINESE_PAGES)
+def test_chinese_pages_draw_every_character(book, offline_context, name):
+    page, problems = open_page(offline_context, (book / name).as_uri())
+    assert page.evaluate("document.documentElement.lang") == "zh-CN"
+    found = page.evaluate(GLYPH_CHECK)
+    assert found["detector"] == {"same_box": True, "latin_differs": True}, "the missing-glyph detector does not work here"
+    assert found["family"].startswith('"Noto Sans CJK SC"'), f"the page's font stack is {found['family']}"
+    assert found["count"] > 100, f"only {found['count']} distinct Chinese characters on {name}"
+    assert found["tofu"] == [], f"{name} draws missing-glyph boxes for {''.join(found['tofu'][:40])}"
+    assert problems == []
+    page.close()
+
+
+def test_the_language_switch_leads_to_the_same_chapter_both_ways(book, offline_context):
+    for name in ENGLISH_PAGES:
+        page, problems = open_page(offline_context, (book / name).as_uri())
+        english_title = page.title()
+        page.click("a.armbook-language-switch")
+        settle(page)
+        assert page.url == (book / "zh" / name).as_uri(), f"{name}: the switch led to {page.url}"
+        assert page.evaluate("document.documentElement.lang") == "zh-CN"
+        assert page.locator("a.armbook-language-switch").inner_text() == "English"
+        assert page.title() != english_title
+        page.click("a.armbook-language-switch")
+        settle(page)
+        assert page.url == (book / name).as_uri(), f"zh/{name}: the switch back led to {page.url}"
+        assert page.locator("a.armbook-language-switch").inner_text() == "中文"
+        assert problems == []
+        page.close()
+
+
+def test_chinese_search_finds_a_chapter_by_its_term(book, offline_context):
+    """The Chinese edition's search (words cut by jieba, the term table as its dictionary) finds
+    the Jacobian chapter for 雅可比矩阵 and the singularity chapter for 阻尼最小二乘."""
+    for query, chapter in (("雅可比矩阵", "06_jacobian.html"), ("阻尼最小二乘", "07_singularities.html")):
+        page, problems = open_page(offline_context, (book / "zh" / "search.html").as_uri() + f"?q={query}")
+        page.wait_for_selector("#search-results li", timeout=30_000)
+        hits = page.locator("#search-results li a").evaluate_all("links => links.map(a => a.getAttribute('href'))")
+        assert any(h.startswith(chapter) for h in hits), (query, hits)
+        assert problems == []
+        page.close()

@@ -7,6 +7,7 @@ from armbook.errors import InputTypeError, InputValueError
 from armbook.exercises.ch01_anatomy import (EXERCISE_1_2, EXERCISE_1_2_XML, check_exercise_1_2, check_exercise_1_1,
                                             joints_moving_body, state_counts)
 from armbook.models import load_model
+from chinese_feedback import assert_chinese, assert_same_verdicts_in_chinese
 
 ARM = ["j1", "j2", "j3", "j4", "j5", "j6"]
 
@@ -88,3 +89,37 @@ def test_exercise_1_1_explains_each_mistake(joints, kind, axis, phrase):
 def test_exercise_1_1_malformed_answers(args, error, name):
     with pytest.raises(error, match=name):
         check_exercise_1_1(*args)
+
+
+# --- the Chinese edition ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("check,answer", [
+    (check_exercise_1_2, (17, 15, 6)), (check_exercise_1_2, (15, 14, 9)), (check_exercise_1_2, (99, 0, 7)),
+    (check_exercise_1_1, (ARM + ["finger_right"], "slide", (0, -1, 0))),
+    (check_exercise_1_1, (["finger_left", "finger_right", "nope"], "hinge", (0, 1, 0))),
+    (check_exercise_1_1, ([], "bogus", (1, 0, 0))),
+])
+def test_feedback_in_chinese_keeps_the_verdict(check, answer):
+    english = check(*answer)
+    assert_same_verdicts_in_chinese([(check, answer)], every_line=True, same_line_count=True,
+                                    forbidden=("All correct",))
+    assert str(check(*answer)) == str(english)  # English again after the Chinese block
+
+
+def test_compare_with_reports_in_chinese():
+    import numpy as np
+    from armbook.exercises import compare_with
+    from armbook.language import in_language
+
+    cases = [(x,) for x in range(5)]
+    reference = lambda x: np.array([x, 2.0 * x])  # noqa: E731
+    mines = [reference, lambda x: np.array([x, 2.0 * x + 1e-3]), lambda x: 1 / 0, lambda x: "no",
+             lambda x: np.array([x]), lambda x: np.array([np.nan, 0.0])]
+    with in_language("zh"):
+        chinese = [compare_with(m, reference, cases, "末端位置 (m)", shown=2) for m in mines]
+        texts = [str(f) for f in chinese]
+    english = [compare_with(m, reference, cases, "the tip position (m)", shown=2) for m in mines]
+    assert [bool(f) for f in chinese] == [bool(f) for f in english] == [True] + [False] * 5
+    for text in texts:
+        assert_chinese(text, forbidden=("All correct",))

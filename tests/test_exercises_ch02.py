@@ -7,6 +7,7 @@ from armbook.errors import InputTypeError, InputValueError
 from armbook.exercises.ch02_pose_and_frames import EXERCISE_2_1, EXERCISE_2_2, check_exercise_2_1, check_exercise_2_2
 from armbook.frames import invert_transform, make_transform, transform_point
 from armbook.so3 import quat_to_mat
+from chinese_feedback import assert_same_verdicts_in_chinese
 
 T_WB, T_BT = EXERCISE_2_1["T_world_base"], EXERCISE_2_1["T_base_tool"]
 
@@ -76,3 +77,13 @@ def test_exercise_2_2_names_each_slip(answer, phrase):
 def test_exercise_2_2_malformed_answers(bad, error):
     with pytest.raises(error, match="p_world"):
         check_exercise_2_2(bad)
+
+
+@pytest.mark.parametrize("check,answer", [
+    (check_exercise_2_1, T_WB @ T_BT), (check_exercise_2_1, T_BT @ T_WB),
+    (check_exercise_2_1, T_WB @ T_BT + np.diag([0, 0, 0.01, 0])),
+    (check_exercise_2_2, RIGHT), (check_exercise_2_2, transform_point(_pose([X, Y, Z, W]), EXERCISE_2_2["p_base"])),
+    (check_exercise_2_2, 1000 * RIGHT), (check_exercise_2_2, (0.0, 0.0, 0.0)),
+])
+def test_feedback_in_chinese_keeps_the_verdict(check, answer):
+    assert_same_verdicts_in_chinese([(check, (answer,))], same_line_count=True)

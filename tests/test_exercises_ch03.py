@@ -23,9 +23,11 @@ from armbook.exercises.ch03_forward_kinematics import (
 )
 from armbook.fk import KinematicChain
 from armbook.frames import invert_transform, make_transform
+from armbook.language import in_language
 from armbook.models import load
 from armbook.planar import fk_2link
 from armbook.so3 import rot_x, rot_z
+from chinese_feedback import assert_same_verdicts_in_chinese, has_cjk
 from reader_cells import reader_functions
 
 
@@ -254,3 +256,37 @@ def test_the_dh_demo_reports_the_readers_fk(arm6):
     assert float(broken.caption.value.rsplit("largest difference", 1)[1].split()[0]) > 0.05
     with pytest.raises(InputTypeError, match="fk"):
         arm6_dh_frames(fk=42)
+
+
+@pytest.mark.parametrize("check,answer", [
+    (check_exercise_3_1, (0.2898, 0.5019)), (check_exercise_3_1, (0.0621, 0.4719)),
+    (check_exercise_3_1, (0.5517, 0.2039)), (check_exercise_3_1, (0.1, 0.1)),
+    (check_exercise_3_2, RIGHT_ROWS), (check_exercise_3_2, _with(1, 2, 0.32)), (check_exercise_3_2, _with(1, 3, 90.0)),
+    (check_exercise_3_3, "right"), (check_exercise_3_3, "world"), (check_exercise_3_3, "shifted"),
+])
+def test_feedback_in_chinese_keeps_the_verdict(arm6, check, answer):
+    chain, table = arm6
+    if check is check_exercise_3_3:
+        T_dh0_tool = invert_transform(table.T_world_dh0) @ chain.fk(_q33())
+        answer = {"right": T_dh0_tool, "world": chain.fk(_q33()), "shifted": T_dh0_tool + _shift(0.01)}[answer]
+    assert_same_verdicts_in_chinese([(check, (answer,))], same_line_count=True)
+
+
+@pytest.mark.parametrize("bug,missing", [(None, None), ("drop_base", "T_world_dh0"), ("drop_tool", "T_dh6_tool")])
+def test_compare_fk_in_chinese_keeps_the_verdict(arm6, bug, missing):
+    _, table = arm6
+    fk = _notebook_fk(table, bug)
+    assert assert_same_verdicts_in_chinese([(compare_fk, (fk, 20))]) == [bug is None]
+    if missing:
+        with in_language("zh"):
+            last = compare_fk(fk, 20).lines[-1]
+        assert has_cjk(last) and missing in last, last
+
+
+def test_the_dh_table_and_the_demo_readout_in_chinese(arm6):
+    _, table = arm6
+    with in_language("zh"):
+        text = str(table)
+        demo = arm6_dh_frames(0.15, None, 0.25, _notebook_fk(table))
+    assert has_cjk(text) and "-0.2800" in text
+    assert has_cjk(demo.caption.value) and "MuJoCo" in demo.caption.value

@@ -8,7 +8,9 @@ import pytest
 from armbook.errors import ArmbookError
 from armbook.exercises.ch04_workspace import (EXERCISE_4_1, EXERCISE_4_2, EXERCISE_4_3, check_exercise_4_1,
                                               check_exercise_4_2, check_exercise_4_3)
+from armbook.language import in_language
 from armbook.planar import fk_2link, ik_2link
+from chinese_feedback import assert_same_verdicts_in_chinese
 
 
 # --- 4.1 ---------------------------------------------------------------------------------------
@@ -119,3 +121,22 @@ def test_4_3_malformed_answers(bad, err):
     with pytest.raises(err) as info:
         check_exercise_4_3(bad)
     assert isinstance(info.value, ArmbookError) and "answer" in str(info.value)
+
+
+# --- the Chinese edition ----------------------------------------------------------------------
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    a, b = solutions_deg()
+    answers = [
+        (check_exercise_4_1, ([True, False, True],)), (check_exercise_4_1, ([True, True, True],)),
+        (check_exercise_4_2, ([a, b],)), (check_exercise_4_2, ([(-8.5, 86.2), (-8.5, -86.2)],)),
+        (check_exercise_4_2, ([np.radians(a), b],)), (check_exercise_4_2, ([a, a],)),
+        (check_exercise_4_2, ([(10.0, 10.0), b],)),
+        (check_exercise_4_3, ((0.05, 0.85),)), (check_exercise_4_3, ((0.15, 0.85),)),
+        (check_exercise_4_3, ((50.0, 850.0),)), (check_exercise_4_3, ((0.85, 0.05),)),
+    ]
+    english = assert_same_verdicts_in_chinese(answers, every_line=True)  # every line, not only the marker
+    assert english == [True, False, True, False, False, False, False, True, False, False, False]
+    with in_language("zh"):
+        assert "肘部" in check_exercise_4_2([a, a]).lines[1]  # the elbow's name is translated too
+    assert str(check_exercise_4_1([True, True, True])).startswith("Not quite;")

@@ -9,6 +9,7 @@ from armbook.exercises.ch05_workspace_6axis import (check_exercise_5_1, check_ex
                                                     variant_5_1, variant_5_2)
 from armbook.fk import KinematicChain
 from armbook.workspace6 import expected_in_limit_fraction, sample_workspace
+from chinese_feedback import assert_same_verdicts_in_chinese
 
 
 # --- 5.1 ---------------------------------------------------------------------------------------
@@ -87,3 +88,18 @@ def test_5_2_malformed(bad, err):
     with pytest.raises(err) as info:
         check_exercise_5_2(bad)
     assert isinstance(info.value, ArmbookError) and "answer" in str(info.value)
+
+
+# --- the Chinese edition ----------------------------------------------------------------------
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    R, z_top, _ = truth_5_1()
+    answers = [
+        (check_exercise_5_1, ((R, z_top),)), (check_exercise_5_1, ((0.72, 1.04),)), (check_exercise_5_1, ((R, R),)),
+        (check_exercise_5_1, ((0.5, 0.5),)),
+        (check_exercise_5_2, (0.1852,)), (check_exercise_5_2, (0.4115,)), (check_exercise_5_2, (18.52,)),
+        (check_exercise_5_2, (0.5 * 0.6667 * 0.6667,)), (check_exercise_5_2, (0.5,)),
+    ]
+    english = assert_same_verdicts_in_chinese(answers, every_line=True)  # every line, not only the marker
+    assert english == [True, False, False, False, True, False, False, False, False]
+    assert str(check_exercise_5_2(0.5)).startswith("Not quite;")

@@ -13,7 +13,9 @@ from armbook.exercises.ch06_jacobian import (check_exercise_6_1, check_exercise_
                                              exercise_6_4_answer)
 from armbook.fk import KinematicChain
 from armbook.jacobian import manipulability, numeric_jacobian, task_rows
+from armbook.language import in_language
 from armbook.models import load
+from chinese_feedback import assert_same_verdicts_in_chinese
 from reader_cells import reader_functions
 
 
@@ -178,3 +180,33 @@ def test_compare_names_the_case_of_a_planted_bug():
     assert "arm6 at q = [" in text and "planar_3link at" not in text and "57 more of the 120 cases differ" in text
     with pytest.raises(InputTypeError, match="my_jacobian"):
         compare_numeric_jacobian("central")
+
+
+# --- the Chinese edition --------------------------------------------------------------------------------
+
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    J2 = task_rows(J, "xz")
+    u2, F_max = exercise_6_4_answer()
+    shortest = J2[:, 2] / np.linalg.norm(J2[:, 2])
+    answers = [
+        (check_exercise_6_1, (numeric_jacobian(_chain_tip(), exercise_6_1_q(), 1e-6),)),
+        (check_exercise_6_1, (numeric_jacobian(_chain_tip(), exercise_6_1_q(), 1e-2),)),
+        (check_exercise_6_1, (J * math.pi / 180,)), (check_exercise_6_1, (J[[0, 2]],)),
+        (check_exercise_6_1, (J + 1e-3 * (np.arange(9).reshape(3, 3) % 2 - 0.5),)),
+        (check_exercise_6_2, (J @ RATES,)), (check_exercise_6_2, (J @ np.degrees(RATES),)),
+        (check_exercise_6_2, (np.array([0.1, 0.0, 0.1]),)),
+        (check_exercise_6_3, (J.T @ F,)), (check_exercise_6_3, (J @ F,)),
+        (check_exercise_6_4, (u2, F_max)), (check_exercise_6_4, (shortest, manipulability(J2).sigma[1])),
+        (check_exercise_6_4, (np.linalg.svd(J)[2][1], F_max)),
+    ]
+    # a wrong line says in Chinese what went wrong
+    english = assert_same_verdicts_in_chinese(answers, wrong_lines=True, forbidden=("likely cause",))
+    assert english == [True, False, False, False, False, True, False, False, True, False, True, False, False]
+    with in_language("zh"):
+        assert "雅可比" in str(check_exercise_6_1(J * math.pi / 180))
+        wrong = compare_numeric_jacobian(lambda f, q, eps: numeric_jacobian(f, q, eps, "forward"))
+        assert not wrong and "planar_3link 在 q = [" in str(wrong), str(wrong)
+        right = compare_numeric_jacobian(lambda f, q, eps: numeric_jacobian(f, q, eps, "central"))
+        assert right and "中心差分 J_pos" in str(right), str(right)
+    assert str(check_exercise_6_2(J @ np.degrees(RATES))).startswith("Not quite;")

@@ -11,6 +11,7 @@ from armbook.exercises.ch07_singularities import (EXERCISE_7_2, check_exercise_7
                                                   exercise_7_1_answers, exercise_7_3_answers, exercise_7_4_poses,
                                                   pose_facts, step_cases)
 from armbook.singularity import dls_step, pinv_step
+from chinese_feedback import assert_same_verdicts_in_chinese
 from reader_cells import reader_functions
 
 
@@ -194,3 +195,22 @@ def test_compare_steps_reports_a_crash_and_refuses_non_callables():
     assert "raised RuntimeError: boom" in text
     with pytest.raises(InputTypeError, match="my_dls_step"):
         compare_steps(notebook_pinv_step, "J.T @ dx")
+
+
+# --- the Chinese edition -----------------------------------------------------------------------------------
+
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    ref1, ref3 = exercise_7_1_answers(), exercise_7_3_answers()
+    truth = EXERCISE_7_2["dx"] / (2 * math.radians(EXERCISE_7_2["cap_deg"]))
+    kinds = [k for _, k in exercise_7_4_poses()]
+    answers = [
+        (check_exercise_7_1, (ref1["sigma_min"], ref1["dq_pinv"], ref1["dq_dls"])),
+        (check_exercise_7_1, (0.0, ref1["dq_pinv_deg"], ref1["dls_lambda_not_squared"])),
+        (check_exercise_7_2, (truth,)), (check_exercise_7_2, (0.05,)), (check_exercise_7_2, (0.0,)),
+        (check_exercise_7_3, (ref3["lam"], ref3["dq"])), (check_exercise_7_3, (ref3["lam_no_sqrt"], ref3["dq_pinv"])),
+        (check_exercise_7_4, (kinds,)), (check_exercise_7_4, (["boundary", "none", "wrist", "boundary", "wrist"],)),
+    ]
+    english = assert_same_verdicts_in_chinese(answers, every_line=True)  # every line, not only the marker
+    assert english == [True, False, True, False, False, True, False, True, False]
+    assert str(check_exercise_7_2(0.05)).startswith("Not quite;")

@@ -9,6 +9,7 @@ from armbook.exercises.ch08_inverse_kinematics import (
     EXERCISE_8_1, _arm6, check_exercise_8_1, check_exercise_8_2, check_exercise_8_3, compare_arm_angles,
     compare_ik_loop, compare_wrist_centre, exercise_8_2_solutions, exercise_8_3_setup, exercise_8_3_truth)
 from armbook.ik_choice import select_solution
+from chinese_feedback import assert_same_verdicts_in_chinese
 from reader_cells import reader_functions
 
 MODEL, CHAIN, SOLVER, ANALYTIC = _arm6()
@@ -216,3 +217,21 @@ def test_exercise_8_3_explains_the_typical_slips():
 def test_exercise_8_3_malformed(reached, valid, err):
     with pytest.raises(err):
         check_exercise_8_3(reached, valid)
+
+
+# --- the Chinese edition ----------------------------------------------------------------------------
+
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    reached, valid, n_solutions = exercise_8_3_truth()
+    answers = [
+        lambda: check_exercise_8_1([False] * 5), lambda: check_exercise_8_1(TRUTH_8_1),
+        lambda: check_exercise_8_2(6), lambda: check_exercise_8_2(TRUTH_8_2),
+        lambda: check_exercise_8_3({b: reached[1] for b in reached}, n_solutions),
+        lambda: check_exercise_8_3(dict(reached), valid),
+        lambda: compare_wrist_centre(lambda T: notebook_wrist_centre(T, sign=+1.0), n=20),
+        lambda: compare_wrist_centre(notebook_wrist_centre, n=20),
+        lambda: compare_ik_loop(lambda arm, p, q0: notebook_ik(arm, p, q0, alpha=1.0), n=5),
+    ]
+    english = assert_same_verdicts_in_chinese([(answer, ()) for answer in answers])
+    assert english == [False, True, False, True, False, True, False, True, False]

@@ -14,7 +14,9 @@ from armbook.exercises.ch09_redundancy import (
     exercise_9_3_answers,
     self_motion_direction,
 )
+from armbook.language import in_language
 from armbook.redundancy import nullspace_projector, projected_bias_step
+from chinese_feedback import assert_same_verdicts_in_chinese, has_cjk
 from reader_cells import reader_functions
 
 
@@ -181,3 +183,25 @@ def test_compare_malformed():
         compare_nullspace(notebook_projector, None)
     with pytest.raises(InputTypeError, match="my_projector"):
         compare_nullspace("N", notebook_step)
+
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    from armbook.exercises.ch09_redundancy import EXERCISE_9_3
+
+    right_dq = self_motion_direction(np.radians(EXERCISE_9_2["q_deg"]))
+    answers = [
+        (check_exercise_9_1, ([3, 0, 1, 2],)), (check_exercise_9_1, ([3, 0, 0, 1],)),
+        (check_exercise_9_1, ([-3, 6, 6, 3],)),
+        (check_exercise_9_2, (right_dq,)), (check_exercise_9_2, (-right_dq,)), (check_exercise_9_2, (2 * right_dq,)),
+        (check_exercise_9_2, ((1.0, 0.0, 0.0),)),
+        (check_exercise_9_3, (exercise_9_3_answers()["J b"],)),
+        (check_exercise_9_3, (100 * exercise_9_3_answers()["b"],)), (check_exercise_9_3, (123.0,)),
+    ]
+    english = assert_same_verdicts_in_chinese(answers, every_line=True)  # every line, not only the marker
+    assert english == [True, False, False, True, False, False, False, True, False, False]
+    assert EXERCISE_9_3["alpha"] == 0.5
+    with in_language("zh"):
+        slip = compare_nullspace(notebook_projector, lambda J, e, q, lo, up: notebook_step(J, e, q, lo, up) + 1.0)
+        assert not slip.all_correct and has_cjk(str(slip)) and "WRONG" not in str(slip)
+        assert "投影偏置步长" in str(slip)
+    assert str(check_exercise_9_1([3, 0, 0, 1])).startswith("Not quite;")

@@ -13,8 +13,10 @@ from armbook.exercises.ch10_troubleshooting import (
     diagnosis_traces,
     run_settings,
 )
+from armbook.language import in_language
 from armbook.workspace import quick_distance_test, reach_bound
 from armbook.models import load
+from chinese_feedback import WRONG_MARK, assert_same_verdicts_in_chinese, has_cjk
 
 REFERENCE_10_1 = {"A": 7, "B": 1, "C": 2, "D": 3, "E": 1}
 
@@ -165,3 +167,28 @@ def test_10_2_malformed_answers_raise_armbooks_errors(bad, error, match):
     with pytest.raises(error, match=match) as raised:
         check_exercise_10_2(bad)
     assert isinstance(raised.value, ArmbookError)
+
+
+# --- the Chinese edition ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("check,answer", [
+    (check_exercise_10_1, {"A": 1, "B": 7, "C": 7, "D": 3, "E": 2}),
+    (check_exercise_10_1, REFERENCE_10_1),
+    (check_exercise_10_2, {"P": {"alpha": 0.5, "lam": 0.1}, "Q": {"alpha": 0.5, "lam": 0.1}}),
+    (check_exercise_10_2, {"P": {"alpha": 0.5, "lam": 0.1}, "Q": None}),
+    (check_exercise_10_2, {"P": None, "Q": {"alpha": 2.0}}),
+    (check_exercise_10_2, {"P": {"alpha": 0.2}, "Q": None}),
+])
+def test_feedback_is_chinese_in_the_chinese_edition_with_the_same_verdict(check, answer):
+    assert_same_verdicts_in_chinese([(check, (answer,))], every_line=True, same_line_count=True)
+    english = check(answer)
+    with in_language("zh"):
+        chinese = check(answer)
+        head = str(chinese).splitlines()[0]  # the verdict line is written when shown
+        traces = [str(t) for t in diagnosis_traces().values()]
+    for zh, en in zip(chinese.lines, english.lines, strict=True):
+        assert zh.startswith(WRONG_MARK) == en.startswith("  WRONG: ")
+    assert has_cjk(head) and not has_cjk(str(english))
+    for text in traces:  # what the reader reads before answering: Chinese too
+        assert has_cjk(text) and "from the shoulder" not in text and "loop:" not in text
+    assert str(diagnosis_traces()["A"]).startswith("case A: planar_3link")  # and English again

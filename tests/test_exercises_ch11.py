@@ -15,7 +15,9 @@ from armbook.exercises.ch11_pick_and_place import (
     exercise_11_3_task, plan_task)
 from armbook.grasp import BLOCK_HALF, BlockTask, key_poses
 from armbook.ik_analytic import SphericalWristIK
+from armbook.language import in_language
 from armbook.motion_plan import LINKED, SIGMA_MIN_SAFE
+from chinese_feedback import assert_same_verdicts_in_chinese
 
 MODEL, ARM, PLANNER = _arm6()
 PAD = MODEL.geom_size[mujoco.mj_name2id(MODEL, mujoco.mjtObj.mjOBJ_GEOM, "finger_left_pad")]
@@ -227,3 +229,25 @@ def test_exercise_11_3_malformed(task, elbow, err, name):
 def test_a_negative_platform_is_refused_by_blocktask_itself():
     with pytest.raises(InputValueError, match="place_height"):
         exercise_11_3_task(-0.2)
+
+
+def test_feedback_is_chinese_with_the_same_verdicts():
+    e, tray = EXERCISE_11_3, exercise_11_2_tray()
+    right_task = exercise_11_3_task()
+    high_task = BlockTask(e["block_xy"], e["block_yaw"], e["place_xy"], e["place_yaw"],
+                          place_height=e["platform_height"] + BLOCK_HALF)
+    up = exercise_11_3_facts()["elbow"]
+    down = exercise_11_3_facts()["other"]
+    answers = [
+        (check_exercise_11_1, (exercise_11_1_truth(),)), (check_exercise_11_1, (BLOCK_HALF,)),
+        (check_exercise_11_1, (1000 * exercise_11_1_truth(),)), (check_exercise_11_1, (0.3,)),
+        (check_exercise_11_2, (tray["clear"][0],)),
+        (check_exercise_11_2, (next(k for k in tray["valid"] if k not in tray["clear"]),)),
+        (check_exercise_11_3, (right_task, up)), (check_exercise_11_3, (high_task, down)),
+    ]
+    english = assert_same_verdicts_in_chinese(answers, every_line=True)  # every line, not only the marker
+    assert english == [True, False, False, False, True, False, True, False]
+    with in_language("zh"):
+        assert "在平台上肘部" in str(check_exercise_11_3(high_task, down))  # the elbow failure, in Chinese too
+    assert str(check_exercise_11_1(BLOCK_HALF)).startswith("Not quite;")
+    assert "Elbow " in str(check_exercise_11_3(high_task, down))  # the English facts are cached apart

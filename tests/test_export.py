@@ -1,6 +1,7 @@
 """The HTML book: a page per notebook, an index, no error output, no dead widgets, every link and
 anchor resolved, search and math from inside the book."""
 
+import posixpath
 import re
 from html.parser import HTMLParser
 
@@ -101,20 +102,26 @@ def links_of(path):
 
 
 def test_every_link_between_pages_and_every_anchor_resolves(exported):
-    """In-page links (chapter 10's rows) and links to other chapters land on a page and an id that exist."""
-    pages = {p.name: links_of(p) for p in exported.glob("*.html")}
-    anchors = 0
+    """In-page links (chapter 10's rows), links to other chapters and the language switches, in
+    both editions, land on a page and an id that exist."""
+    pages = {p.relative_to(exported).as_posix(): links_of(p) for p in sorted(exported.glob("*.html")) + sorted(exported.glob("zh/*.html"))}
+    anchors, switches = {"": 0, "zh/": 0}, 0
     for name, links in pages.items():
+        folder = posixpath.dirname(name)
         for href in links.hrefs:
-            if re.match(r"(https?:|mailto:|_static/|_sources/|_images/|javascript:)", href):
+            if re.match(r"(https?:|mailto:|javascript:)", href):
                 continue
             target, _, anchor = href.partition("#")
-            target = target or name
+            target = posixpath.normpath(posixpath.join(folder, target)) if target else name
+            if re.match(r"(zh/)?(_static|_sources|_images)/", target):
+                continue
             assert target in pages, f"{name}: link to a missing page {href!r}"
+            switches += posixpath.dirname(target) != folder
             if anchor:
-                anchors += 1
+                anchors["zh/" if name.startswith("zh/") else ""] += 1
                 assert anchor in pages[target].ids, f"{name}: link {href!r} points at no heading of {target}"
-    assert anchors > 20
+    assert anchors[""] > 20 and anchors["zh/"] == anchors[""], anchors
+    assert switches >= 2 * 13, "every page of both editions links to the same page in the other"
     assert 'href="08_inverse_kinematics.html"' in (exported / "12_concept_map.html").read_text(), \
         "the glossary's chapter links (a Markdown output) lead to the pages"
 

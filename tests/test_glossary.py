@@ -21,7 +21,7 @@ SECTION_4_13 = [("link", "连杆"), ("joint", "关节"), ("dof", "自由度"), (
 #: Terms the glossary must hold (English word, Chinese term).
 REQUIRED_GLOSSARY = [("hinge", "旋转关节"), ("prismatic", "移动关节"), ("spherical wrist", "球面腕"),
                      ("end effector", "末端执行器"), ("homogeneous transform", "齐次变换"), ("quaternion", "四元数"),
-                     ("dh parameters", "DH参数"), ("damped least squares", "阻尼最小二乘"), ("pseudo-inverse", "伪逆"),
+                     ("dh parameters", "DH 参数"), ("damped least squares", "阻尼最小二乘"), ("pseudo-inverse", "伪逆"),
                      ("null space", "零空间"), ("manipulability", "可操作度"), ("singular value", "奇异值")]
 
 
@@ -164,3 +164,23 @@ def test_the_chapter_notebook_runs_the_check_and_shows_both_tables():
 def test_the_glossary_runs_in_chapter_order():
     chapters = [e.chapter for e in GLOSSARY]
     assert chapters == sorted(chapters)
+
+
+def test_the_chinese_edition_shows_the_chinese_term_first_and_the_meaning_in_chinese():
+    from armbook.language import set_language
+
+    english = markdown_table(CONCEPTS)
+    try:
+        set_language("zh")
+        table = markdown_table(CONCEPTS)
+        report = str(check_entries(ALL))  # still checks the English notebooks, from any folder
+    finally:
+        set_language("en")
+    lines = table.splitlines()
+    assert len(lines) == len(english.splitlines()) and CJK.search(lines[0]) and "Meaning" not in lines[0]
+    for e, line in zip(CONCEPTS, lines[2:]):
+        assert f"**{e.chinese}**<br>{e.term} |" in line
+        assert e.meaning not in line and CJK.search(line.split(" | ")[1]), line
+        assert f"[{e.chapter}]({e.notebook})" in line and f"`{e.function}`" in line
+    assert CJK.search(report) and str(len(ALL)) in report
+    assert markdown_table(CONCEPTS) == english  # English again once the language is back

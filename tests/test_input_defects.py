@@ -167,6 +167,12 @@ def test_12_a_plain_install_outside_the_repository_loads_every_model(tmp_path, r
     out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, check=True, timeout=120, capture_output=True,
                          text=True, env={"PYTHONPATH": str(target), "MUJOCO_GL": "disable", "PATH": "/usr/bin:/bin"})
     assert out.stdout.strip() == "['arm6', 'planar_2link', 'planar_3link'] True"
+    # the Chinese edition's catalogs ship too: feedback is Chinese outside the repository
+    code = "from armbook.language import in_language, tr\nwith in_language('zh'): print(tr('right: {text}', text='x'))"
+    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, check=True, timeout=120, capture_output=True,
+                         text=True, env={"PYTHONPATH": str(target), "MUJOCO_GL": "disable", "PATH": "/usr/bin:/bin",
+                                         "HOME": str(tmp_path)})
+    assert out.stdout.strip() == "正确：x"
 
 
 def test_13_the_smaller_defects(arm6):

@@ -23,6 +23,7 @@ from armbook._checks import finite_vector, float_array, positive_number
 from armbook.errors import InputTypeError, InputValueError
 from armbook.jacobian import site_jacobian
 from armbook.joints import names_list as _names, scalar_joints
+from armbook.language import N_, pad, tr
 from armbook.models import check_data, check_id, joint_id, names
 
 #: qpos and qvel entries of each joint type: (name, qpos width, qvel width).
@@ -55,12 +56,12 @@ def geom_kind(model: mujoco.MjModel, g: int) -> str:
 
 #: What a geom's three size numbers say, per geom type (m).
 _SIZE_TEXT = {
-    "sphere": "radius {0:.3f}",
-    "capsule": "radius {0:.3f}, half-length {1:.3f}",
-    "cylinder": "radius {0:.3f}, half-height {1:.3f}",
-    "box": "half-sizes {0:.3f} x {1:.3f} x {2:.3f}",
-    "ellipsoid": "semi-axes {0:.3f} x {1:.3f} x {2:.3f}",
-    "plane": "half-sizes {0:.3f} x {1:.3f}, grid {2:.3f}",
+    "sphere": N_("radius {a:.3f}"),
+    "capsule": N_("radius {a:.3f}, half-length {b:.3f}"),
+    "cylinder": N_("radius {a:.3f}, half-height {b:.3f}"),
+    "box": N_("half-sizes {a:.3f} x {b:.3f} x {c:.3f}"),
+    "ellipsoid": N_("semi-axes {a:.3f} x {b:.3f} x {c:.3f}"),
+    "plane": N_("half-sizes {a:.3f} x {b:.3f}, grid {c:.3f}"),
 }
 
 
@@ -75,8 +76,8 @@ def geom_size_text(kind: str, size: Sequence[float]) -> str:
         raise InputTypeError(f"kind must be a geom type name such as 'box', got {kind!r}")
     s = [float(v) for v in finite_vector("size", size, 3, "a geom size's 3 numbers")]
     if kind not in _SIZE_TEXT:
-        return "size " + " ".join(f"{v:.3f}" for v in s)
-    return _SIZE_TEXT[kind].format(*s)
+        return tr("size {values}", values=" ".join(f"{v:.3f}" for v in s))
+    return tr(_SIZE_TEXT[kind], a=s[0], b=s[1], c=s[2])
 
 
 @dataclass(frozen=True)
@@ -127,6 +128,7 @@ def _vec(v, digits: int = 3) -> str:
     return "(" + ", ".join(f"{x:.{digits}f}" for x in np.asarray(v, float) + 0.0) + ")"
 
 
+
 def _axis(v) -> str:
     return "(" + ", ".join(f"{x:.3g}" for x in np.asarray(v, float) + 0.0) + ")"
 
@@ -138,9 +140,10 @@ def format_body_tree(model: mujoco.MjModel, details: bool = True) -> str:
     for row in body_tree(model):
         pad = "    " * row.depth
         if row.parent is None:
-            lines.append(f"{pad}{row.name}  (the fixed world frame)")
+            lines.append(pad + tr("{name}  (the fixed world frame)", name=row.name))
         else:
-            lines.append(f"{pad}body {row.name}  pos {_vec(row.pos)} in {row.parent}")
+            lines.append(pad + tr("body {name}  pos {pos} in {parent}", name=row.name, pos=_vec(row.pos),
+                                  parent=row.parent))
         if not details:
             continue
         # by id, not by name: an unnamed geom's "<unnamed geom 0>" is no name mj_name2id knows
@@ -148,10 +151,11 @@ def format_body_tree(model: mujoco.MjModel, details: bool = True) -> str:
             lines.append(f"{pad}  | joint {joint_names[j]}: {joint_text(model, int(j))}")
         for g in np.flatnonzero(model.geom_bodyid == row.id):
             kind = geom_kind(model, int(g))
-            lines.append(f"{pad}  | geom  {geom_names[g]}: {kind}, {geom_size_text(kind, model.geom_size[g])}, "
-                         f"centre {_vec(model.geom_pos[g])}")
+            lines.append(pad + tr("  | geom  {name}: {kind}, {size}, centre {centre}", name=geom_names[g], kind=kind,
+                                  size=geom_size_text(kind, model.geom_size[g]), centre=_vec(model.geom_pos[g])))
         for k in np.flatnonzero(model.site_bodyid == row.id):
-            lines.append(f"{pad}  | site  {site_names[k]}: at {_vec(model.site_pos[k])} (no mass, no collision)")
+            lines.append(pad + tr("  | site  {name}: at {pos} (no mass, no collision)", name=site_names[k],
+                                  pos=_vec(model.site_pos[k])))
     return "\n".join(lines)
 
 
@@ -177,9 +181,9 @@ class JointRow:
     def range_text(self) -> str:
         """The range in readable units: degrees for a hinge, metres for a slide."""
         if self.lower is None:
-            return "unlimited"
+            return tr("unlimited")
         if self.kind == "hinge":
-            return f"{math.degrees(self.lower):.1f} .. {math.degrees(self.upper):.1f} deg"
+            return tr("{lower:.1f} .. {upper:.1f} deg", lower=math.degrees(self.lower), upper=math.degrees(self.upper))
         return f"{self.lower:.3f} .. {self.upper:.3f} m"
 
 
@@ -205,13 +209,14 @@ def joint_text(model: mujoco.MjModel, j: int) -> str:
     """One-line description of joint ``j``: type, axis (body frame) and range."""
     row = joint_table(model)[check_id(model, "joint", j)]
     if row.axis is None:
-        return f"{row.kind} (3 translations + 3 rotations)"
-    return f"{row.kind}, axis {_axis(row.axis)}, range {row.range_text}"
+        return tr("{kind} (3 translations + 3 rotations)", kind=row.kind)
+    return tr("{kind}, axis {axis}, range {range}", kind=row.kind, axis=_axis(row.axis), range=row.range_text)
 
 
 def format_body_table(model: mujoco.MjModel) -> str:
     """A text table of the bodies: parent, offset from the parent (m) and its length."""
-    lines = [f"{'body':<14}{'parent':<10}{'pos in parent [m]':<26}{'|pos| [m]':>9}"]
+    lines = [pad(tr("body"), 14) + pad(tr("parent"), 10) + pad(tr("pos in parent [m]"), 26)
+             + pad(tr("|pos| [m]"), 9, align='>')]
     for row in body_tree(model)[1:]:
         lines.append(f"{row.name:<14}{row.parent:<10}{_vec(row.pos):<26}{np.linalg.norm(row.pos):>9.4f}")
     return "\n".join(lines)
@@ -219,7 +224,8 @@ def format_body_table(model: mujoco.MjModel) -> str:
 
 def format_joint_table(model: mujoco.MjModel) -> str:
     """A text table of the joints: type, the body they move, axis in that body's frame, range."""
-    lines = [f"{'joint':<14}{'type':<7}{'in body':<14}{'axis (body frame)':<20}range"]
+    lines = [pad(tr("joint"), 14) + pad(tr("type"), 7) + pad(tr("in body"), 14) + pad(tr("axis (body frame)"), 20)
+             + tr("range")]
     for row in joint_table(model):
         axis = _axis(row.axis) if row.axis is not None else "-"
         rng = row.range_text if row.kind in ("hinge", "slide") else "-"
@@ -258,12 +264,13 @@ def dof_table(model: mujoco.MjModel) -> list[DofRow]:
 def format_dof_table(model: mujoco.MjModel) -> str:
     """The :func:`dof_table` as text, with the column sums and MuJoCo's nq and nv."""
     rows = dof_table(model)
-    lines = [f"{'joint':<14}{'type':<7}{'qpos':>5}{'qvel':>5}   qpos index   qvel index"]
+    lines = [pad(tr("joint"), 14) + pad(tr("type"), 7) + f"{'qpos':>5}{'qvel':>5}   "
+             + pad(tr("qpos index"), 13) + tr("qvel index")]
     for r in rows:
         qpos_idx = f"{r.qpos_adr}" if r.qpos_width == 1 else f"{r.qpos_adr}..{r.qpos_adr + r.qpos_width - 1}"
         qvel_idx = f"{r.dof_adr}" if r.qvel_width == 1 else f"{r.dof_adr}..{r.dof_adr + r.qvel_width - 1}"
         lines.append(f"{r.name:<14}{r.kind:<7}{r.qpos_width:>5}{r.qvel_width:>5}   {qpos_idx:<13}{qvel_idx}")
-    lines.append(f"{'sum':<21}{sum(r.qpos_width for r in rows):>5}{sum(r.qvel_width for r in rows):>5}"
+    lines.append(pad(tr("sum"), 21) + f"{sum(r.qpos_width for r in rows):>5}{sum(r.qvel_width for r in rows):>5}"
                  f"   (model.nq = {model.nq}, model.nv = {model.nv})")
     return "\n".join(lines)
 

@@ -39,6 +39,7 @@ from armbook.errors import InputValueError
 from armbook.fk import KinematicChain
 from armbook.frames import invert_transform, make_transform
 from armbook.joints import Joint, check_q
+from armbook.language import tr
 from armbook.so3 import rot_axis
 
 #: Lines closer than this (m), or axes more parallel than this (|sin| of their angle), count as
@@ -99,7 +100,8 @@ class DHTable:
 
     def lines(self) -> list[str]:
         """The table as text: a [m], alpha [deg], d [m], theta offset [deg], one line per joint."""
-        out = [f"{'i':>2} {'joint':>6} {'a [m]':>8} {'alpha [deg]':>12} {'d [m]':>8} {'theta offset [deg]':>19}"]
+        # the column titles, aligned with the rows below (in Chinese too)
+        out = [tr(" i  joint    a [m]  alpha [deg]    d [m]  theta offset [deg]")]
         for i, r in enumerate(self.rows, start=1):
             clean = lambda v, k: round(v, k) + 0.0  # noqa: E731  (no "-0.0")
             out.append(f"{i:>2} {r.joint:>6} {clean(r.a, 4):>8.4f} {clean(math.degrees(r.alpha), 2):>12.2f} "
@@ -334,7 +336,8 @@ class ModifiedDHTable:
 
     def lines(self) -> list[str]:
         """The table as text in Craig's column order: alpha_(i-1) [deg], a_(i-1) [m], d_i [m], theta offset [deg]."""
-        out = [f"{'i':>2} {'joint':>6} {'alpha_(i-1) [deg]':>18} {'a_(i-1) [m]':>12} {'d_i [m]':>8} {'theta offset [deg]':>19}"]
+        # the column titles, aligned with the rows below (in Chinese too)
+        out = [tr(" i  joint  alpha_(i-1) [deg]  a_(i-1) [m]  d_i [m]  theta offset [deg]")]
         for i, r in enumerate(self.rows, start=1):
             clean = lambda v, k: round(v, k) + 0.0  # noqa: E731  (no "-0.0")
             out.append(f"{i:>2} {r.joint:>6} {clean(math.degrees(r.alpha_prev), 2):>18.2f} {clean(r.a_prev, 4):>12.4f} "

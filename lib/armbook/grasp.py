@@ -36,6 +36,7 @@ import numpy as np
 
 from armbook._checks import finite_number, positive_length
 from armbook.errors import InputTypeError, InputValueError
+from armbook.language import N_, tr
 from armbook.frames import make_transform
 
 #: The 4 cm cube of arm6.xml: half its edge (m); its centre rests this high on the table.
@@ -47,6 +48,14 @@ APPROACH = 0.08
 LIFT = 0.12
 #: The key poses in the order the task visits them.
 KEY_POSES = ("pre_grasp", "grasp", "lift", "carry", "pre_place", "place", "retreat")
+#: How the text names each key pose (translated where shown, by :func:`pose_label`).
+KEY_POSE_LABELS = {"pre_grasp": N_("pre-grasp"), "grasp": N_("grasp"), "lift": N_("lift"), "carry": N_("carry"),
+                   "pre_place": N_("pre-place"), "place": N_("place"), "retreat": N_("retreat")}
+
+
+def pose_label(name: str) -> str:
+    """The key pose ``name`` ("pre_grasp") as the text names it ("pre-grasp"), in the reader's language."""
+    return tr(KEY_POSE_LABELS.get(name, name.replace("_", "-")))
 
 
 def top_down_rotation(yaw: float) -> np.ndarray:

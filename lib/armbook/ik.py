@@ -46,6 +46,7 @@ from armbook.errors import InputTypeError, InputValueError, JointRangeError
 from armbook.frames import check_transform
 from armbook.ik_fast import FastIteration, _check_step
 from armbook.joints import check_q
+from armbook.language import tr
 from armbook.models import check_model
 from armbook.singularity import _damping, dls_step_fast
 from armbook.so3 import check_rotation, so3_log
@@ -302,24 +303,33 @@ class IKSolver:
         at_limit = [j.name for j, v, lim in zip(self.joints, q, self.limited)
                     if lim and (abs(v - j.lower) < 1e-9 or abs(v - j.upper) < 1e-9)]
         if d > reach.radius:
-            text = (f"the target is {d:.3f} m from the shoulder ({reach.joint} axis), beyond the reach of "
-                    f"{reach.radius:.3f} m from there: no configuration can get there")
+            text = tr("the target is {d:.3f} m from the shoulder ({joint} axis), beyond the reach of {radius:.3f} m "
+                      "from there: no configuration can get there", d=d, joint=reach.joint, radius=reach.radius)
         else:
-            text = (f"the target is {d:.3f} m from the shoulder ({reach.joint} axis), inside the reach bound of "
-                    f"{reach.radius:.3f} m: it may lie where the joint limits cut the workspace, or another start may reach it")
-        if at_limit:
-            text += f"; {', '.join(at_limit)} {'is at its limit' if len(at_limit) == 1 else 'are at their limits'}"
+            text = tr("the target is {d:.3f} m from the shoulder ({joint} axis), inside the reach bound of "
+                      "{radius:.3f} m: it may lie where the joint limits cut the workspace, or another start may "
+                      "reach it", d=d, joint=reach.joint, radius=reach.radius)
+        if len(at_limit) == 1:
+            text += tr("; {joint} is at its limit", joint=at_limit[0])
+        elif at_limit:
+            text += tr("; {joints} are at their limits", joints=", ".join(at_limit))
         return text
 
     def _message(self, reason: str, k: int, p_target, q, err_pos: float, err_rot: float | None) -> str:
-        where = f"{err_pos:.3g} m from the target"
-        if err_rot is not None:
-            where += f" and {math.degrees(err_rot):.3g} deg off in orientation"
+        if err_rot is None:
+            where = tr("{err_pos:.3g} m from the target", err_pos=err_pos)
+        else:
+            where = tr("{err_pos:.3g} m from the target and {err_rot:.3g} deg off in orientation",
+                       err_pos=err_pos, err_rot=math.degrees(err_rot))
         if reason == "converged":
-            return f"converged in {k} iteration{'s' if k != 1 else ''}: {where}"
-        head = (f"stalled at {where} (no progress in the last iterations, {k} in all)" if reason == "stalled"
-                else f"not converged after {k} iterations (max_iter), best {where}")
-        return f"{head}; {self._diagnose(p_target, q)}"
+            if k == 1:
+                return tr("converged in {k} iteration: {where}", k=k, where=where)
+            return tr("converged in {k} iterations: {where}", k=k, where=where)
+        if reason == "stalled":
+            head = tr("stalled at {where} (no progress in the last iterations, {k} in all)", where=where, k=k)
+        else:
+            head = tr("not converged after {k} iterations (max_iter), best {where}", k=k, where=where)
+        return tr("{head}; {diagnosis}", head=head, diagnosis=self._diagnose(p_target, q))
 
 
 

@@ -53,6 +53,7 @@ from armbook.fk import KinematicChain
 from armbook.frames import check_transform, make_transform
 from armbook.models import body_id
 from armbook.joint_space import JointSpace
+from armbook.language import N_, tr
 from armbook.so3 import check_rotation, rot_x, rot_y, rot_z, wrap_angle
 
 #: |sin q5| below this is the wrist singularity (J4 and J6 axes aligned).
@@ -93,8 +94,8 @@ class Solution:
     def describe(self) -> str:
         """One line: branch, q in degrees, and the limits it breaks."""
         q_deg = ", ".join(f"{math.degrees(v) + 0.0:7.1f}" for v in np.round(self.q, 10))
-        status = "within limits" if self.within_limits else "breaks " + ", ".join(self.limit_breaks)
-        return f"{self.branch:<26} q = ({q_deg}) deg  {status}"
+        status = tr("within limits") if self.within_limits else tr("breaks {joints}", joints=", ".join(self.limit_breaks))
+        return tr("{branch:<26} q = ({q}) deg  {status}", branch=self.branch, q=q_deg, status=status)
 
 
 @dataclass(frozen=True)
@@ -247,8 +248,9 @@ class SphericalWristIK:
                 out.append((q1, q2, q3, shoulder, "up" if up else "down"))
         reason = ""
         if not out:
-            reason = (f"no solution: the wrist centre is {r_seen:.3f} m from the shoulder (J2 axis), but upper arm "
-                      f"({a:.3f} m) and forearm ({b:.3f} m) only reach distances from {abs(a - b):.3f} to {a + b:.3f} m")
+            reason = tr("no solution: the wrist centre is {r:.3f} m from the shoulder (J2 axis), but upper arm "
+                        "({a:.3f} m) and forearm ({b:.3f} m) only reach distances from {r_min:.3f} to {r_max:.3f} m",
+                        r=r_seen, a=a, b=b, r_min=abs(a - b), r_max=a + b)
         return out, notes, reason
 
     @staticmethod
@@ -336,7 +338,7 @@ class SphericalWristIK:
             moved = [(float(q1), q2, q3, shoulder, elbow) for _, q2, q3, shoulder, elbow in arms]
             solutions = self._verified(T, self._candidates(moved, R_j1_flange, hint_rel[3], []))
             if any(s.within_limits for s in solutions):
-                notes.append(f"J1 = {math.degrees(q1 + self.q_ref[0]):.1f} deg chosen")
+                notes.append(tr("J1 = {q1:.1f} deg chosen", q1=math.degrees(q1 + self.q_ref[0])))
                 return solutions
         return []
 
@@ -347,20 +349,26 @@ DEGENERACIES = ("wrist singularity", "shoulder singularity", "elbow boundary")
 _BRANCH_ORDER = {"front": 0, "back": 4, "up": 0, "down": 2, "no flip": 0, "flip": 1, "J5 = 0": 0}
 
 
+#: What each special case means, for the reason (:func:`_summary`); shown through tr().
+_NOTES = {
+    "wrist singularity": N_("J5 = 0 in some arm branch (wrist singularity): there J4 and J6 turn about the same "
+                            "axis, so only q4 + q6 is fixed and one representative split is returned instead of "
+                            "two wrist solutions (J4 taken from q_hint)"),
+    "shoulder singularity": N_("the wrist centre lies on the J1 axis (shoulder singularity): any J1 works "
+                               "(J1 is free); J1 is taken from q_hint, or, when no solution keeps the limits there, "
+                               "the J1 nearest to it that gives one, and the back branch is not listed separately"),
+    "elbow boundary": N_("the arm is fully stretched or folded (elbow boundary): elbow up and down coincide"),
+}
+
+
 def _summary(solutions: list[Solution], notes: list[str]) -> str:
     n_valid = sum(s.within_limits for s in solutions)
-    text = f"{len(solutions)} solution{'s' if len(solutions) != 1 else ''}, {n_valid} within the joint limits"
-    extra = {
-        "wrist singularity": "J5 = 0 in some arm branch (wrist singularity): there J4 and J6 turn about the same "
-                             "axis, so only q4 + q6 is fixed and one representative split is returned instead of "
-                             "two wrist solutions (J4 taken from q_hint)",
-        "shoulder singularity": "the wrist centre lies on the J1 axis (shoulder singularity): any J1 works "
-                                "(J1 is free); J1 is taken from q_hint, or, when no solution keeps the limits there, "
-                                "the J1 nearest to it that gives one, and the back branch is not listed separately",
-        "elbow boundary": "the arm is fully stretched or folded (elbow boundary): elbow up and down coincide",
-    }
+    if len(solutions) == 1:
+        text = tr("{n} solution, {n_valid} within the joint limits", n=len(solutions), n_valid=n_valid)
+    else:
+        text = tr("{n} solutions, {n_valid} within the joint limits", n=len(solutions), n_valid=n_valid)
     for note in notes:
-        text += "; " + extra.get(note, note)
+        text = tr("{text}; {note}", text=text, note=tr(_NOTES[note]) if note in _NOTES else note)
     return text
 
 

@@ -28,6 +28,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from armbook.errors import InputValueError
+from armbook.language import tr
 
 _MIME = {"jpeg": "image/jpeg", "jpg": "image/jpeg", "png": "image/png"}
 
@@ -64,16 +65,18 @@ class Scrubber:
         payload = json.dumps({"labels": self.labels, "frames": self.frames, "captions": self.captions})
         uid = "armbook-scrub-" + hashlib.sha1(payload.encode()).hexdigest()[:12]
         k = self.start
+        alt = html.escape(tr("{title} (frame {number})", title=self.title, number=k + 1))
         imgs = "".join(
-            f'<img class="armbook-frame" src="{src}" alt="{html.escape(self.title)} (frame {k + 1})" '
+            f'<img class="armbook-frame" src="{src}" alt="{alt}" '
             f'style="max-width:100%;margin-right:6px;vertical-align:top">'
             for src in self.frames[k]
         )
         caption = self.captions[k] if self.captions else ""
         n = len(self.frames)
+        note = html.escape(tr("Pre-rendered, works without a kernel: drag the slider to step through {n} frames.", n=n))
         return f"""<div class="armbook-scrubber" id="{uid}" style="border:1px solid #ccc;padding:8px;margin:6px 0;max-width:980px">
 <div style="font-weight:bold;margin-bottom:4px">{html.escape(self.title)}</div>
-<div style="font-size:90%;color:#555;margin-bottom:4px">Pre-rendered, works without a kernel: drag the slider to step through {n} frames.</div>
+<div style="font-size:90%;color:#555;margin-bottom:4px">{note}</div>
 <input type="range" class="armbook-range" min="0" max="{n - 1}" step="1" value="{k}" style="width:420px" aria-label="{html.escape(self.title)}">
 <span class="armbook-label" style="margin-left:8px;font-family:monospace">{html.escape(self.labels[k])}</span>
 <div class="armbook-images" style="margin-top:6px">{imgs}</div>
@@ -163,7 +166,7 @@ class Demo:
             for key, v in held.items():
                 self.controls[key].value = v
         start = int(np.argmin([abs(v - original) for v in values]))
-        self.scrubbers.append(Scrubber(title or f"Offline demo: {description}", labels, frames, captions, start))
+        self.scrubbers.append(Scrubber(title or tr("Offline demo: {description}", description=description), labels, frames, captions, start))
         return self
 
     def offline_html(self) -> str:

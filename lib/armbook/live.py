@@ -35,6 +35,8 @@ import numpy as np
 
 from armbook.arm import ArmState
 from armbook.joints import Joint, scalar_joints
+from armbook.language import tr
+from armbook.live_text import COMPUTED_ARGUMENTS, PRE_RENDERED, SINGULARITY_KINDS, page_text
 from armbook.models import MODELS_DIR
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
@@ -43,26 +45,13 @@ MODELS_JS = "armbook-models.js"
 LOADER_JS = "armbook-live-loader.js"
 ARM_JOINTS = ["j1", "j2", "j3", "j4", "j5", "j6"]
 
-#: Demos whose scrubbers stay the only form in the book, and why.
-PRE_RENDERED = {
-    "base_frames_explorer": "its sliders move the arm's base (a body pose), not a joint",
-    "two_link_fk": "a matplotlib drawing of the trigonometry, not a MuJoCo view",
-    "annulus_explorer": "a plot of the 2-link workspace, not a MuJoCo view",
-    "slice_explorer": "density plots of a million sampled configurations, not a MuJoCo view",
-    "planar_jacobian_demo": "a plot of the planar arm and its ellipse, not a MuJoCo view",
-    "sweep_explorer": "plots of a numeric sweep (ε, λ), not a MuJoCo view",
-    "solution_browser": "it steps through the analytic IK solutions, and the analytic solver is not ported to the browser",
-    "pick_place_panel": "a pick and place planned and run on physics in Python; the frames replay the recorded run",
-}
-
 #: The page script, once per page: if the page has a live view, load the models, then the bundle.
 LOADER = """(function () {
   var dir = document.currentScript.src.replace(/[^/]*$/, "");
   function missing() {  // the script is not in this copy of the book: say that the frames are pre-rendered
     document.querySelectorAll(".armbook-live").forEach(function (root) {
       root.dataset.state = "failed";
-      root.querySelector(".armbook-live-status").textContent =
-        "Pre-rendered: the live-view script is missing from this copy of the book; the frames below were recorded in JupyterLab.";
+      root.querySelector(".armbook-live-status").textContent = JSON.parse(root.dataset.spec).text.no_script;
     });
   }
   function go() {
@@ -104,7 +93,8 @@ def camera_spec(model, camera) -> dict:
 
 def arm_spec(arm: ArmState, title: str, camera, *, extra_sliders=(), readouts=("pose",), width=480, height=360) -> dict:
     """The spec of a joint-slider view of ``arm``, starting at its current configuration."""
-    spec = {"model": arm.model_name, "title": title, "site": "end_effector", "width": width, "height": height,
+    spec = {"model": arm.model_name, "title": title, "text": page_text(), "site": "end_effector",
+            "width": width, "height": height,
             "qpos": [float(v) for v in arm.data.qpos], "camera": camera_spec(arm.model, camera),
             "sliders": [joint_slider_spec(j, float(v)) for j, v in zip(arm.joints, arm.q)] + list(extra_sliders)}
     if "sigma" in readouts:
@@ -127,10 +117,10 @@ def _explorer(args: dict) -> dict:
     arm = _arm("arm6", args["keyframe"], joints=ARM_JOINTS)
     fingers = scalar_joints(arm.model, list(FINGERS))
     ArmState(arm.model, None, list(FINGERS), arm.data).update([args["opening"]] * len(FINGERS))
-    gripper = {"name": "gripper", "label": "gripper [m]", "unit": "m", "qpos": [f.qpos_adr for f in fingers],
+    gripper = {"name": "gripper", "label": tr("gripper [m]"), "unit": "m", "qpos": [f.qpos_adr for f in fingers],
                "min": max(f.lower for f in fingers), "max": min(f.upper for f in fingers), "step": 0.0005,
                "value": float(args["opening"]), "decimals": 4}
-    spec = arm_spec(arm, "The 6-axis arm, joint by joint", "iso", extra_sliders=[gripper],
+    spec = arm_spec(arm, tr("The 6-axis arm, joint by joint"), "iso", extra_sliders=[gripper],
                     width=args["width"], height=args["height"])
     if args["show_wrist_axes"]:
         spec["lines"] = [{"joint": _joint_index(arm.model, name), "half": half, "radius": r, "rgba": list(rgba)}
@@ -148,15 +138,15 @@ def _dh_frames(args: dict) -> dict:
     from armbook.view import FreeCamera
 
     camera = args["camera"] or FreeCamera(lookat=(-0.15, 0.0, 0.42), distance=1.25, azimuth=30.0, elevation=-20.0)
-    spec = arm_spec(_arm("arm6", joints=ARM_JOINTS), "FK of the 6-axis arm, live", camera)
-    spec["note"] = "The DH frames are drawn in the pre-rendered frames below; the live view shows MuJoCo's FK."
+    spec = arm_spec(_arm("arm6", joints=ARM_JOINTS), tr("FK of the 6-axis arm, live"), camera)
+    spec["note"] = tr("The DH frames are drawn in the pre-rendered frames below; the live view shows MuJoCo's FK.")
     return spec
 
 
 def _jacobian(args: dict) -> dict:
     from armbook.demos.jacobian import AXIS_RGBA, ELLIPSOID_RGBA, VELOCITY_SCALE
 
-    spec = arm_spec(_arm("arm6", args["keyframe"], joints=ARM_JOINTS), "The Jacobian of the 6-axis arm, live", "iso",
+    spec = arm_spec(_arm("arm6", args["keyframe"], joints=ARM_JOINTS), tr("The Jacobian of the 6-axis arm, live"), "iso",
                     readouts=("pose", "sigma"), width=args["width"], height=args["height"])
     spec["ellipsoid"] = {"scale": VELOCITY_SCALE, "rgba": list(ELLIPSOID_RGBA), "axes_rgba": [list(c) for c in AXIS_RGBA]}
     return spec
@@ -171,8 +161,10 @@ def _singularity(args: dict) -> dict:
     q = pose.q.copy()
     q[pose.joint] += math.radians(ARM6_SLIDER_RANGE_DEG / 2)  # where the JupyterLab slider starts
     arm.update(q)
-    spec = arm_spec(arm, f"The {args['kind']} singularity, live", args["camera"], readouts=("pose", "sigma"))
-    spec["note"] = f"{pose.why}: move {arm.names[pose.joint]} towards {math.degrees(pose.q[pose.joint]):.1f} deg."
+    spec = arm_spec(arm, tr("The {kind} singularity, live", kind=tr(SINGULARITY_KINDS[args["kind"]])), args["camera"],
+                    readouts=("pose", "sigma"))
+    spec["note"] = tr("{why}: move {joint} towards {angle:.1f} deg.", why=pose.why, joint=arm.names[pose.joint],
+                      angle=math.degrees(pose.q[pose.joint]))
     return spec
 
 
@@ -182,7 +174,7 @@ def _follow(args: dict) -> dict:
     arm = _arm("arm6", args["keyframe"])
     solver = IKSolver(arm.model, "end_effector")
     defaults = {k: p.default for k, p in inspect.signature(IKSolver.solve).parameters.items()}  # the demo passes none of these
-    spec = arm_spec(arm, "Drag the target: DLS IK in the browser", args["camera"])
+    spec = arm_spec(arm, tr("Drag the target: DLS IK in the browser"), args["camera"])
     ranges = {"x": (-0.8, 0.8), "y": (-0.8, 0.8), "z": (-0.3, 1.0)}  # as armbook.demos.ik.follow_target
     spec["sliders"] = [{"name": k, "label": f"{k} [m]", "unit": "m", "target": i, "qpos": [], "min": lo, "max": hi,
                         "step": 0.01, "value": float(v), "decimals": 2}
@@ -208,9 +200,9 @@ def _tip_trace(args: dict) -> dict:
     from armbook.workspace import raster_2link
 
     arm = _arm(args["model_name"], site="tip")
-    spec = arm_spec(arm, "The planar arm, live", "side")
+    spec = arm_spec(arm, tr("The planar arm, live"), "side")
     path = raster_2link(args["n_explore"], arm.lower, arm.upper)
-    spec["sliders"].append(path_slider("explore", "explore step", range(len(path)), path, arm.joints, 0, 0,
+    spec["sliders"].append(path_slider("explore", tr("explore step"), range(len(path)), path, arm.joints, 0, 0,
                                        trace_between=True))
     spec["site"], spec["trace"] = "tip", True
     return spec
@@ -224,13 +216,13 @@ def _self_motion(args: dict) -> dict:
     motion = SelfMotion(arm.model, "tip", plane="xz")  # the library's projector (the reader's is a notebook function)
     path = motion.path(arm.q, args["direction"], h=args["h"], s_max=args["s_max"], correct=True)
     start = path.index(0.0)
-    spec = arm_spec(arm, "Self-motion of the planar 3-link arm, live", "side")
+    spec = arm_spec(arm, tr("Self-motion of the planar 3-link arm, live"), "side")
     spec["sliders"] = [path_slider("s", "s [rad]", path.s, path.Q, arm.joints, start, 2)]
     spec["site"] = "tip"
     spec["hold"] = {"p": [float(path.p_hold[0]), 0.0, float(path.p_hold[1])], "radius": 0.045,  # 0.035 in JupyterLab: inside the link
                     "rgba": list(HOLD_RGBA)}
-    spec["note"] = ("The path (corrected null-space steps) is integrated by armbook.self_motion when the book is built; "
-                    "MuJoCo in this page draws each configuration and measures the tip's drift.")
+    spec["note"] = tr("The path (corrected null-space steps) is integrated by armbook.self_motion when the book is built; "
+                      "MuJoCo in this page draws each configuration and measures the tip's drift.")
     return spec
 
 
@@ -253,8 +245,6 @@ LIVE = {
     "follow_target": (_lazy("armbook.demos.ik", "follow_target"), _follow, ()),
     "self_motion_explorer": (_lazy("armbook.demos.redundancy", "self_motion_explorer"), _self_motion, ("projector",)),
 }
-#: What a demo call whose arguments are computed in the notebook gets instead of a live view.
-COMPUTED_ARGUMENTS = "its arguments ({}) are computed in the notebook, and the book is built without running it"
 
 
 # --- from a stored notebook to live views ---------------------------------------------------------
@@ -300,10 +290,12 @@ def live_html(spec: dict, fallback: str) -> str:
     return (f'<div class="armbook-demo"><div class="armbook-live" data-state="pending" data-spec="{html.escape(json.dumps(spec))}" '
             'style="border:1px solid #9ab;padding:8px;margin:6px 0;max-width:980px">'
             f'<div style="font-weight:bold">{html.escape(spec["title"])}</div>'
-            '<div class="armbook-live-status" style="font-size:90%;color:#555">Pre-rendered: the frames below were '
-            "recorded in JupyterLab (a live view starts here where JavaScript and WebGL are available).</div>"
+            '<div class="armbook-live-status" style="font-size:90%;color:#555">'
+            + html.escape(tr("Pre-rendered: the frames below were recorded in JupyterLab (a live view starts here "
+                             "where JavaScript and WebGL are available).")) + "</div>"
             f'{note}<div class="armbook-live-view"></div></div>'
-            '<details class="armbook-fallback" open><summary>Pre-rendered frames (recorded in JupyterLab)</summary>'
+            '<details class="armbook-fallback" open><summary>'
+            + html.escape(tr("Pre-rendered frames (recorded in JupyterLab)")) + "</summary>"
             f"{fallback}</details></div>")
 
 
@@ -324,7 +316,8 @@ def called_demo(source: str) -> str | None:
 def prerendered_html(reason: str, fallback: str) -> str:
     """A demo that stays pre-rendered: its scrubbers, with a line that says so and why."""
     return ('<div class="armbook-prerendered-note" style="font-size:90%;color:#555;margin-top:6px">'
-            f"Pre-rendered only (no live view in the book: {html.escape(reason)}).</div>{fallback}")
+            + html.escape(tr("Pre-rendered only (no live view in the book: {reason}).", reason=reason))
+            + f"</div>{fallback}")
 
 
 def attach_live(nb) -> int:
@@ -342,12 +335,12 @@ def attach_live(nb) -> int:
                 continue
             name = called_demo(cell.source)
             if name in PRE_RENDERED:
-                out["data"]["text/html"] = prerendered_html(PRE_RENDERED[name], "".join(text))
+                out["data"]["text/html"] = prerendered_html(tr(PRE_RENDERED[name]), "".join(text))
             elif name in LIVE:
                 _, args = demo_call(cell.source)
                 computed = [k for k, v in args.items() if isinstance(v, _NotLiteral) and k not in LIVE[name][2]]
                 if computed:
-                    out["data"]["text/html"] = prerendered_html(COMPUTED_ARGUMENTS.format(", ".join(computed)), "".join(text))
+                    out["data"]["text/html"] = prerendered_html(tr(COMPUTED_ARGUMENTS, names=", ".join(computed)), "".join(text))
                     continue
                 out["data"]["text/html"] = live_html(LIVE[name][1](args), "".join(text))
                 count += 1

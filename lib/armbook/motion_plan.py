@@ -30,11 +30,12 @@ import numpy as np
 
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
-from armbook.grasp import KEY_POSES, BlockTask, grasp_yaws, key_poses
+from armbook.grasp import KEY_POSES, BlockTask, grasp_yaws, key_poses, pose_label
 from armbook.ik import IKSolver
 from armbook.ik_analytic import AnalyticIK, SphericalWristIK, Solution
 from armbook.ik_choice import select_solution
 from armbook.joints import check_q
+from armbook.language import N_, tr
 from armbook.redundancy import CENTRE_GAIN, IK_DAMPING, limit_margin, projected_bias
 from armbook.singularity import sigma_min
 from armbook.trajectory import PEAK_SPEED_FACTOR, joint_line, minimum_jerk, pose_line
@@ -53,6 +54,14 @@ MAX_WAYPOINT_JUMP = 0.15
 GRIP_TIME, SETTLE_TIME = 0.5, 0.3
 #: Which key poses are joined by straight lines, and must share an arm branch.
 LINKED = (("pre_grasp", "grasp", "lift"), ("carry", "pre_place", "place", "retreat"))
+#: The segments' names (``Segment.name`` stays English: code compares it); :func:`segment_label` translates one.
+SEGMENT_NAMES = (N_("to pre-grasp"), N_("approach"), N_("close"), N_("lift"), N_("carry"), N_("lower"), N_("place"),
+                 N_("release"), N_("retreat"))
+
+
+def segment_label(name: str) -> str:
+    """A segment's name (``"approach"``) in the reader's language."""
+    return tr(name)
 
 
 @dataclass(frozen=True)
@@ -143,7 +152,7 @@ class PickPlacePlanner:
         """(cost, branch, configurations) of the best branch for a group of linked key poses, or the failure text."""
         for name in names:
             if not results[name].solutions:
-                return f"{name.replace('_', '-')}: {results[name].reason}"
+                return tr("{key}: {reason}", key=pose_label(name), reason=results[name].reason)
         best = None
         for branch in dict.fromkeys(s.branch for s in results[names[0]].solutions):
             path = self._branch_path(results, names, branch, q_from)
@@ -206,9 +215,11 @@ class PickPlacePlanner:
         for k, T in enumerate(poses[1:], start=1):
             result = self.solver.solve(T, q0=q, mode="pose", lam=IK_DAMPING, step=self.bias)
             if not result.success or np.abs(result.q - q).max() > MAX_WAYPOINT_JUMP:
-                what = result.message if not result.success else (
-                    f"the joints would jump {math.degrees(np.abs(result.q - q).max()):.1f} deg between two waypoints")
-                return f"the straight line cannot be followed at {k / LINE_WAYPOINTS:.0%} of its length: {what}"
+                what = result.message if not result.success else tr(
+                    "the joints would jump {jump:.1f} deg between two waypoints",
+                    jump=math.degrees(np.abs(result.q - q).max()))
+                return tr("the straight line cannot be followed at {fraction:.0%} of its length: {reason}",
+                          fraction=k / LINE_WAYPOINTS, reason=what)
             q = result.q
             path.append(q.copy())
         return t0 + t, np.array(path)
@@ -221,7 +232,7 @@ class PickPlacePlanner:
         q_start = self.source.q if q_start is None else check_q(self.arm.joints, q_start, name="q_start")[0]
         found = self.key_configurations(task, q_start)
         if isinstance(found, str):
-            return Plan(task, False, "refused before any motion: " + found)
+            return Plan(task, False, tr("refused before any motion: {reason}", reason=found))
         _, key_q, branches, grasp_yaw, place_yaw, poses = found
         segments: list[Segment] = []
         clock = [0.0]
@@ -238,7 +249,8 @@ class PickPlacePlanner:
             duration = max(0.6, PEAK_SPEED_FACTOR * length / speed)
             tracked = self.track_line(poses[a], poses[b], q_a, duration, clock[0])
             if isinstance(tracked, str):
-                raise _Refused(f"{name} ({a.replace('_', '-')} to {b.replace('_', '-')}): {tracked}")
+                raise _Refused(tr("{segment} ({start} to {end}): {reason}", segment=segment_label(name),
+                                  start=pose_label(a), end=pose_label(b), reason=tracked))
             segments.append(Segment(name, "line", tracked[0], tracked[1], np.full(tracked[0].size, gripper)))
             clock[0] += duration
             return tracked[1][-1]
@@ -260,9 +272,9 @@ class PickPlacePlanner:
             grip("release", q, CLOSED, OPEN)
             line("retreat", "place", "retreat", q, OPEN)
         except _Refused as refusal:
-            return Plan(task, False, f"refused before any motion: {refusal}")
-        message = (f"planned: {len(segments)} segments, {clock[0]:.1f} s; grasp on the {branches[0]} branch, "
-                   f"place on the {branches[1]} branch")
+            return Plan(task, False, tr("refused before any motion: {reason}", reason=str(refusal)))
+        message = tr("planned: {count} segments, {duration:.1f} s; grasp on the {grasp} branch, place on the {place} "
+                     "branch", count=len(segments), duration=clock[0], grasp=branches[0], place=branches[1])
         return Plan(task, True, message, segments, key_q, branches, float(grasp_yaw), float(place_yaw))
 
 
@@ -310,15 +322,16 @@ def _why_no_branch(results: dict[str, AnalyticIK], names, planner: PickPlacePlan
             closest = min(solutions, key=lambda s: _limit_excess(s).max())
             k = int(np.argmax(_limit_excess(closest)))
             space = closest.space
-            return (f"{name.replace('_', '-')}: every solution breaks a joint limit; the closest ({closest.branch}) "
-                    f"needs {space.names[k]} = {math.degrees(closest.q[k]):.1f} deg, outside its range "
-                    f"{math.degrees(space.lower[k]):.1f} .. {math.degrees(space.upper[k]):.1f} deg")
+            return tr("{key}: every solution breaks a joint limit; the closest ({branch}) needs {joint} = "
+                      "{angle:.1f} deg, outside its range {lower:.1f} .. {upper:.1f} deg", key=pose_label(name),
+                      branch=closest.branch, joint=space.names[k], angle=math.degrees(closest.q[k]),
+                      lower=math.degrees(space.lower[k]), upper=math.degrees(space.upper[k]))
         if not any(planner._usable(s) for s in solutions):
             worst = max(planner.sigma_min_at(s.q) for s in solutions if s.within_limits)
-            return (f"{name.replace('_', '-')}: every solution within the limits is near a singularity "
-                    f"(largest σ_min {worst:.4f}, below {SIGMA_MIN_SAFE})")
-    return ("no arm branch reaches " + ", ".join(n.replace("_", "-") for n in names) +
-            " within the joint limits and away from singularities, so no straight line joins them")
+            return tr("{key}: every solution within the limits is near a singularity (largest σ_min {worst:.4f}, "
+                      "below {safe})", key=pose_label(name), worst=worst, safe=SIGMA_MIN_SAFE)
+    return tr("no arm branch reaches {keys} within the joint limits and away from singularities, so no straight "
+              "line joins them", keys=tr(", ").join(pose_label(n) for n in names))
 
 
 def _limit_excess(solution: Solution) -> np.ndarray:

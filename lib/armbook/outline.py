@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from armbook.export import book_notebooks
+from armbook.language import language, tr
 
 #: Words of core prose per minute of reading, cells run and looked at included (an assumption).
 WORDS_PER_MINUTE = 100
@@ -90,16 +91,50 @@ def book_outline(folder: Path | None = None) -> list[ChapterOutline]:
     return [chapter_outline(p) for p in book_notebooks(folder) if not p.name.startswith("00_")]
 
 
+def _chinese_headings(notebook: str) -> dict[str, str]:
+    """English heading -> Chinese heading of one chapter, from its notebook catalog (none: {})."""
+    from armbook.translation import NOTEBOOK_LOCALE_DIR, translations
+
+    return translations(NOTEBOOK_LOCALE_DIR / f"{Path(notebook).stem}.po")
+
+
+def _deep_dive_name(chinese_heading: str) -> str:
+    """A translated ``Deep dive: name`` heading without its "Deep dive" label."""
+    return re.split(r"[：:]\s*", chinese_heading, maxsplit=1)[-1].strip()
+
+
+def _practice(o: ChapterOutline) -> str:
+    exercises, written = len(o.exercises), len(o.write_it_yourself)
+    if exercises and written:
+        text = tr("{exercises} exercises, {written} write-it-yourself", exercises=exercises, written=written)
+    elif exercises:
+        text = tr("{exercises} exercises", exercises=exercises)
+    elif written:
+        text = tr("none, {written} write-it-yourself", written=written)
+    else:
+        text = tr("none")
+    return text + (tr(" (~{minutes} min)", minutes=o.practice_minutes) if o.practice_minutes else "")
+
+
 def learning_map_table(outlines: list[ChapterOutline]) -> str:
-    """A Markdown table: chapter, core reading time, practice, and the deep dives."""
-    rows = ["| Chapter | Core reading | Practice | Deep dives (optional) |", "|---|---|---|---|"]
+    """A Markdown table: chapter, core reading time, practice, and the deep dives.
+
+    In the Chinese edition the chapter titles and the deep dives' names come from the chapters'
+    catalogs (English where a heading has no translation yet); the counts are the English
+    source's, so the reading time is the English text's.
+    """
+    chinese = language() == "zh"
+    rows = [tr("| Chapter | Core reading | Practice | Deep dives (optional) |"), "|---|---|---|---|"]
     for o in outlines:
-        practice = (f"{len(o.exercises)} exercises" if o.exercises else "none") + (
-            f", {len(o.write_it_yourself)} write-it-yourself" if o.write_it_yourself else "")
-        minutes = f" (~{o.practice_minutes} min)" if o.practice_minutes else ""
-        dives = "; ".join(o.deep_dives) or "none"
-        rows.append(f"| [{o.title}]({o.notebook}) | ~{o.reading_minutes} min ({o.core_words} words) | "
-                    f"{practice}{minutes} | {dives} |")
-    rows.append(f"\nTimes at {WORDS_PER_MINUTE} words a minute of core prose and {MINUTES_PER_EXERCISE} minutes "
-                "per exercise or write-it-yourself cell.")
+        title, dives = o.title, list(o.deep_dives)
+        if chinese:
+            headings = _chinese_headings(o.notebook)
+            title = headings.get(title, title)
+            dives = [_deep_dive_name(headings[f"Deep dive: {d}"]) if f"Deep dive: {d}" in headings else d
+                     for d in dives]
+        reading = tr("~{minutes} min ({words} words)", minutes=o.reading_minutes, words=o.core_words)
+        dives_text = ("；" if chinese else "; ").join(dives) or tr("none")
+        rows.append(f"| [{title}]({o.notebook}) | {reading} | {_practice(o)} | {dives_text} |")
+    rows.append("\n" + tr("Times at {wpm} words a minute of core prose and {minutes} minutes per exercise or "
+                          "write-it-yourself cell.", wpm=WORDS_PER_MINUTE, minutes=MINUTES_PER_EXERCISE))
     return "\n".join(rows)

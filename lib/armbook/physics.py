@@ -32,8 +32,9 @@ from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
 from armbook.grasp import BLOCK_HALF
 from armbook.joints import check_q
+from armbook.language import N_, tr
 from armbook.models import check_model, load_model, name_to_id
-from armbook.motion_plan import Plan
+from armbook.motion_plan import Plan, segment_label
 
 #: The simulation settings the grasp needs, as MJCF would write them.
 GRASP_SETTINGS = {"cone": "elliptic", "impratio": 10.0, "solref": (0.004, 1.0),
@@ -190,22 +191,30 @@ class Simulation:
         if max_slip > SLIP_LIMIT:
             k = int(np.argmax(slip > SLIP_LIMIT))
             shown = _mm(slip[k]) if _mm(slip[k]) != _mm(SLIP_LIMIT) else f"{slip[k] * 1000:.2f} mm"
-            text = (f"the block slipped {shown} in the gripper by t = {r['t'][k]:.2f} s ({seg_at(r['t'][k])}); "
-                    f"the limit is {_mm(SLIP_LIMIT)}")
+            slipped = dict(slip=shown, t=r['t'][k], segment=seg_at(r['t'][k]), limit=_mm(SLIP_LIMIT))
             lost = slip > LOST
             if lost.any():
                 k = int(np.argmax(lost))
-                text += f"; the block left the gripper at t = {r['t'][k]:.2f} s ({seg_at(r['t'][k])})"
+                text = tr("the block slipped {slip} in the gripper by t = {t:.2f} s ({segment}); the limit is {limit}; "
+                          "the block left the gripper at t = {t_lost:.2f} s ({segment_lost})", **slipped,
+                          t_lost=r['t'][k], segment_lost=seg_at(r['t'][k]))
+            else:
+                text = tr("the block slipped {slip} in the gripper by t = {t:.2f} s ({segment}); the limit is {limit}",
+                          **slipped)
             problems.append(text)
         if error > SLIP_LIMIT:
-            problems.append(f"the block ended {_mm(error)} from its place target (allowed {_mm(SLIP_LIMIT)})")
+            problems.append(tr("the block ended {error} from its place target (allowed {allowed})", error=_mm(error),
+                               allowed=_mm(SLIP_LIMIT)))
         if tilt > math.radians(5):
-            problems.append(f"the block ended tilted by {math.degrees(tilt):.1f} deg (allowed 5 deg)")
+            problems.append(tr("the block ended tilted by {tilt:.1f} deg (allowed 5 deg)", tilt=math.degrees(tilt)))
         if excess > JOINT_SLACK:
-            problems.append(f"a joint went {math.degrees(excess):.2f} deg past its limit")
+            problems.append(tr("a joint went {excess:.2f} deg past its limit", excess=math.degrees(excess)))
         ok = not problems
-        message = (f"placed: {_mm(error)} from the target, tilt {math.degrees(tilt):.2f} deg, largest slip in the "
-                   f"gripper {_mm(max_slip)}" if ok else "failed: " + "; ".join(problems))
+        if ok:
+            message = tr("placed: {error} from the target, tilt {tilt:.2f} deg, largest slip in the gripper {slip}",
+                         error=_mm(error), tilt=math.degrees(tilt), slip=_mm(max_slip))
+        else:
+            message = tr("failed: {problems}", problems=tr("; ").join(problems))
         return RunResult(ok, message, error, tilt, max_slip, excess, r["t"], r["qpos"], r["p_tcp"], r["p_block"],
                          held, slip, float(r["t"][-1]), wall, tuple(problems))
 
@@ -222,12 +231,16 @@ def hold_interval(plan: Plan) -> tuple[float, float]:
     return float(close.t[-1]), float(opening)
 
 
+#: What the messages call a time after the plan's last segment.
+AFTER_THE_PLAN = N_("after the plan")
+
+
 def _segment_lookup(plan: Plan):
     def name_at(t: float) -> str:
         for seg in plan.segments:
             if t <= seg.t[-1]:
-                return seg.name
-        return "after the plan"
+                return segment_label(seg.name)
+        return tr(AFTER_THE_PLAN)
     return name_at
 
 

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from armbook.errors import InputValueError
+from armbook.language import N_
 from armbook._checks import finite_vector, float_array, positive_length
 from armbook.so3 import wrap_angle
 from armbook.workspace import reach_report
@@ -71,7 +72,7 @@ def ik_2link(p_target, L1: float, L2: float) -> TwoLinkIK:
     r2 = x * x + z * z
     cos_q2 = float(np.clip((r2 - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0, 1.0))
     solutions = {}
-    for name, sign in (("elbow A (q2 >= 0)", 1.0), ("elbow B (q2 <= 0)", -1.0)):
+    for name, sign in ((N_("elbow A (q2 >= 0)"), 1.0), (N_("elbow B (q2 <= 0)"), -1.0)):
         q2 = sign * math.acos(cos_q2)
         q1 = math.atan2(x, z) - math.atan2(L2 * math.sin(q2), L1 + L2 * math.cos(q2))
         q1 = wrap_angle(q1)

@@ -24,6 +24,7 @@ import numpy as np
 from armbook._checks import callable_, finite_vector, one_of, positive_number, whole_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
+from armbook.language import tr
 from armbook.jacobian import PLANE_ROWS
 from armbook.joints import check_q
 from armbook.redundancy import (
@@ -164,18 +165,19 @@ class SelfMotion:
             d = self.projector(q) @ d
             size = float(np.linalg.norm(d))
             if size < 1e-9:
-                return Q, drift, "no null-space motion along this direction here"
+                return Q, drift, tr("no null-space motion along this direction here")
             d /= size
             q_next = q + h * d
             if correct:
                 q_next = self.correct(q_next, p_hold)
             outside = ~self._inside(q_next)
             if outside.any():
-                return Q, drift, f"{', '.join(self.joints[k].name for k in np.flatnonzero(outside))} reaches its limit"
+                return Q, drift, tr("{joints} reaches its limit",
+                                    joints=", ".join(self.joints[k].name for k in np.flatnonzero(outside)))
             q = q_next
             Q.append(q.copy())
             drift.append(float(np.linalg.norm(self.tip(q) - p_hold)))
-        return Q, drift, f"s_max = {s_max:g} rad reached"
+        return Q, drift, tr("s_max = {s_max:g} rad reached", s_max=s_max)
 
     def path(self, q_start, z, *, h: float = 0.02, s_max: float = math.pi, correct: bool = True,
              both_ways: bool = True) -> SelfMotionPath:
@@ -200,7 +202,7 @@ class SelfMotion:
         if both_ways:
             Q_b, d_b, stop_b = self._walk(q_start, -z, h, s_max, correct)
         else:
-            Q_b, d_b, stop_b = [q_start], [0.0], "not integrated"
+            Q_b, d_b, stop_b = [q_start], [0.0], tr("not integrated")
         Q = np.array(Q_b[:0:-1] + Q_f)
         drift = np.array(d_b[:0:-1] + d_f)
         s = h * np.arange(-(len(Q_b) - 1), len(Q_f))

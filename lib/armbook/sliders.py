@@ -21,6 +21,7 @@ import numpy as np
 from armbook.arm import ArmState
 from armbook.errors import ControlRangeError, InputTypeError, InputValueError
 from armbook.joints import Joint, get_q
+from armbook.language import tr
 
 
 def checked_value(description: str, value, lo: float, hi: float) -> float:
@@ -68,11 +69,18 @@ def joint_slider(joint: Joint, value: float) -> widgets.FloatSlider:
         lo, hi, v, step, fmt = joint.lower, joint.upper, value, 0.0005, ".4f"
         unit = "m"
     v = checked_value(f"joint {joint.name} [{unit}]", v, lo, hi)
+    low, high = f"{lo:{fmt}}", f"{hi:{fmt}}"
+    if joint.kind == "hinge":
+        description = tr("{name} [deg]", name=joint.name)
+        tooltip = tr("hinge joint {name}: {low} .. {high} deg", name=joint.name, low=low, high=high)
+    else:
+        description = f"{joint.name} [m]"
+        tooltip = tr("slide joint {name}: {low} .. {high} m", name=joint.name, low=low, high=high)
     return widgets.FloatSlider(
         value=v, min=lo, max=hi, step=step, readout_format=fmt,
-        description=f"{joint.name} [{unit}]", continuous_update=True,
+        description=description, continuous_update=True,
         style={"description_width": "110px"}, layout=widgets.Layout(width="420px"),
-        tooltip=f"{joint.kind} joint {joint.name}: {lo:{fmt}} .. {hi:{fmt}} {unit}",
+        tooltip=tooltip,
     )
 
 

@@ -31,6 +31,7 @@ from PIL import Image as PILImage
 from PIL import ImageDraw
 
 from armbook._gl import GL_THREAD
+from armbook.language import tr
 from armbook.models import name_to_id
 
 #: Set ``ARMBOOK_NO_GL=1`` to force the chain-drawing fallback (used by the tests).
@@ -207,11 +208,11 @@ def _announce_fallback(reason: str | None) -> None:
     global _fallback_announced
     if not _fallback_announced:
         _fallback_announced = True
-        print(
+        print(tr(
             "armbook: no OpenGL context could be made, so views show a plain drawing of the "
-            f"kinematic chain instead of a rendered image ({reason}). See environment.md, "
-            "'No OpenGL'."
-        )
+            "kinematic chain instead of a rendered image ({reason}). See environment.md, "
+            "'No OpenGL'.", reason=reason
+        ))
 
 
 # --- markers drawn into the scene -------------------------------------------------------
@@ -287,7 +288,7 @@ class ChainDrawing:
         self.ax = self.figure.add_axes((0.02, 0.02, 0.96, 0.88))
         self.ax.set_aspect("equal")
         self.ax.axis("off")
-        self.figure.suptitle("no OpenGL: kinematic chain drawing", fontsize=8)
+        self.figure.suptitle(tr("no OpenGL: kinematic chain drawing"), fontsize=8)
         parents = model.body_parentid
         self.links = [self.ax.plot([], [], "-o", color="tab:blue", lw=3, ms=4)[0] for b in range(1, model.nbody) if parents[b] >= 0]
         self.sites = self.ax.plot([], [], "o", color="tab:red", ms=5)[0]

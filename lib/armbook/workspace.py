@@ -18,6 +18,7 @@ import numpy as np
 
 from armbook._checks import finite_vector, positive_length, whole_number
 from armbook.errors import InputValueError
+from armbook.language import tr
 
 #: Points this close (m) to a boundary circle count as on it, so that round-off does not
 #: turn a fully stretched arm's own tip into "unreachable".
@@ -64,10 +65,10 @@ def reach_report(p, L1: float, L2: float) -> Reachability:
     r_min, r_max = annulus_radii(L1, L2)
     r = math.hypot(x, z)
     if r > r_max + BOUNDARY_TOL:
-        return Reachability(False, r, r_min, r_max, f"too far: r = {r:.3f} m > L1 + L2 = {r_max:.3f} m")
+        return Reachability(False, r, r_min, r_max, tr("too far: r = {r:.3f} m > L1 + L2 = {r_max:.3f} m", r=r, r_max=r_max))
     if r < r_min - BOUNDARY_TOL:
-        return Reachability(False, r, r_min, r_max, f"too close: r = {r:.3f} m < |L1 - L2| = {r_min:.3f} m")
-    return Reachability(True, r, r_min, r_max, f"r = {r:.3f} m lies in [{r_min:.3f}, {r_max:.3f}] m")
+        return Reachability(False, r, r_min, r_max, tr("too close: r = {r:.3f} m < |L1 - L2| = {r_min:.3f} m", r=r, r_min=r_min))
+    return Reachability(True, r, r_min, r_max, tr("r = {r:.3f} m lies in [{r_min:.3f}, {r_max:.3f}] m", r=r, r_min=r_min, r_max=r_max))
 
 
 def is_reachable_2link(p, L1: float, L2: float) -> bool:
@@ -85,10 +86,12 @@ class QuickVerdict:
 
     def __str__(self) -> str:
         if self.certainly_unreachable:
-            return (f"certainly unreachable: the target is {self.distance:.3f} m from the base, "
-                    f"more than the {self.total_length:.3f} m of all links end to end")
-        return (f"not ruled out: {self.distance:.3f} m <= {self.total_length:.3f} m, but joint limits, "
-                "an inner hole or self-collision may still make it unreachable")
+            return tr("certainly unreachable: the target is {distance:.3f} m from the base, "
+                      "more than the {total:.3f} m of all links end to end",
+                      distance=self.distance, total=self.total_length)
+        return tr("not ruled out: {distance:.3f} m <= {total:.3f} m, but joint limits, "
+                  "an inner hole or self-collision may still make it unreachable",
+                  distance=self.distance, total=self.total_length)
 
 
 def quick_distance_test(p_target, p_base, link_lengths) -> QuickVerdict:

@@ -36,6 +36,7 @@ from armbook._checks import (
 )
 from armbook.errors import InputTypeError, InputValueError
 from armbook.fk import KinematicChain
+from armbook.language import tr
 
 _AXES = {"x": 0, "y": 1, "z": 2}
 
@@ -153,11 +154,13 @@ class ReachStats:
 
     def __str__(self) -> str:
         pct = ", ".join(f"p{k:g} {v:.3f}" for k, v in self.r_percentiles.items())
-        text = (f"{self.n:,} points: r in [{self.r_min:.4f}, {self.r_max:.4f}] m ({pct}); "
-                f"z in [{self.z_min:.3f}, {self.z_max:.3f}] m")
-        if self.radius is not None:
-            text += f"; {self.fraction_within:.6f} within r <= {self.radius:.4f} m"
-        return text
+        values = dict(n=self.n, r_min=self.r_min, r_max=self.r_max, pct=pct, z_min=self.z_min, z_max=self.z_max)
+        if self.radius is None:
+            return tr("{n:,} points: r in [{r_min:.4f}, {r_max:.4f}] m ({pct}); z in [{z_min:.3f}, {z_max:.3f}] m",
+                      **values)
+        return tr("{n:,} points: r in [{r_min:.4f}, {r_max:.4f}] m ({pct}); z in [{z_min:.3f}, {z_max:.3f}] m; "
+                  "{fraction:.6f} within r <= {radius:.4f} m", fraction=self.fraction_within, radius=self.radius,
+                  **values)
 
 
 def radial_distance(p_world, p_base) -> np.ndarray:
@@ -365,10 +368,13 @@ class HoleReport:
         return self.n_holes / self.n_considered if self.n_considered else 0.0
 
     def __str__(self) -> str:
-        return (f"{self.voxel * 100:g} cm voxels: {self.n_unlimited} reached without limits, {self.n_limited} with; "
-                f"of the {self.n_considered} reached >= {self.min_count} times without limits, {self.n_holes} "
-                f"({self.fraction_lost:.2%}, {self.volume_holes:.4f} m³) are never reached with limits; "
-                f"{self.n_unexpected} reached only with limits (sampling noise)")
+        return tr("{cm:g} cm voxels: {n_unlimited} reached without limits, {n_limited} with; "
+                  "of the {n_considered} reached >= {min_count} times without limits, {n_holes} "
+                  "({fraction:.2%}, {volume:.4f} m³) are never reached with limits; "
+                  "{n_unexpected} reached only with limits (sampling noise)",
+                  cm=self.voxel * 100, n_unlimited=self.n_unlimited, n_limited=self.n_limited,
+                  n_considered=self.n_considered, min_count=self.min_count, n_holes=self.n_holes,
+                  fraction=self.fraction_lost, volume=self.volume_holes, n_unexpected=self.n_unexpected)
 
 
 def hole_report(limited: Occupancy, unlimited: Occupancy, min_count: int = 1) -> HoleReport:

@@ -20,3 +20,16 @@ def test_base_demo_moves_the_base_and_the_pick_point():
     demo.offline("yaw", [-90.0, 0.0, 90.0])
     assert demo.controls["yaw"].value == 90.0 and len(demo.scrubbers[0].frames) == 3
     assert len(set(demo.scrubbers[0].captions)) == 3
+
+
+def test_base_demo_in_chinese():
+    from armbook.demos.frames import base_frames_explorer
+    from armbook.language import set_language
+
+    try:
+        set_language("zh")
+        demo = base_frames_explorer(width=160, height=120)
+    finally:
+        set_language("en")
+    assert "抓取点" in demo.caption.value and "基座" in demo.controls["x"].description
+    assert "pick in" not in demo.caption.value

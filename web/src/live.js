@@ -35,6 +35,9 @@ function compiled(mj, name) {
   return models.get(name);
 }
 
+// A sentence of the page in the reader's language: spec.text (written by armbook.live at build
+// time, translated there) with its {name} placeholders filled in.
+const T = (text, key, vals = {}) => text[key].replace(/\{(\w+)\}/g, (m, k) => (k in vals ? String(vals[k]) : m));
 const fmt = (v, d) => (Math.abs(v) < 0.5 * 10 ** -d ? 0 : v).toFixed(d);
 const el = (tag, attrs = {}, text = "") => {
   const e = document.createElement(tag);
@@ -259,31 +262,34 @@ class LiveDemo {
   }
 
   readoutHtml(v) {
-    const parts = [];
+    const parts = [], text = this.spec.text;
     const list = (xs, d) => xs.map((x) => fmt(x, d)).join(", ");
     if (this.spec.ik) {
       const r = v.ik, deg = r.q.map((x) => fmt((x * 180) / Math.PI, 0)).join(", ");
-      parts.push(`<div><b style="color:${r.success ? "green" : "#c00"}">${r.success ? "reached" : "NOT reached"}</b> target (${list(Array.from(this.target), 2)}) m &middot; ` +
-        `${r.iterations} iterations &middot; residual ${(r.residual * 1000).toPrecision(3)} mm (${r.reason})</div><div>q = (${deg}) deg</div>` +
-        "<div style='font-size:90%'>drag in the picture to move the target (in the picture's plane)</div>");
+      const said = T(text, "ik", { target: list(Array.from(this.target), 2), iterations: r.iterations,
+        residual: (r.residual * 1000).toPrecision(3), reason: text[r.reason] ?? r.reason });
+      parts.push(`<div><b style="color:${r.success ? "green" : "#c00"}">${T(text, r.success ? "reached" : "not_reached")}</b> ${said}</div>` +
+        `<div>q = (${deg}) deg</div><div style='font-size:90%'>${T(text, "drag")}</div>`);
     }
     if (this.spec.hold) {
       const h = this.spec.hold.p, drift = Math.hypot(v.p[0] - h[0], v.p[1] - h[1], v.p[2] - h[2]);
       const s = this.pathSlider || this.spec.sliders.find((x) => x.path);
       const i = this.pathIndex ?? s.start;
       parts.push(`<div>${s.name} = ${s.values[i].toFixed(2)} rad &middot; q = (${s.path[i].map((x) => fmt((x * 180) / Math.PI, 1)).join(", ")}) deg</div>` +
-        `<div>tip drift from the held point (MuJoCo in this page): <b class="armbook-drift">${drift.toExponential(1)}</b> m</div>`);
+        `<div>${T(text, "drift", { drift: `<b class="armbook-drift">${drift.toExponential(1)}</b>` })}</div>`);
     }
-    parts.push(`<div><b>${this.spec.site === "end_effector" ? "TCP" : "Tip"}</b> (site ${this.spec.site}) in the world frame</div>` +
-      `<div>position p = (<span class="tcp-p">${list(v.p, 4)}</span>) m</div>` +
-      `<div>quaternion (w, x, y, z) = (${list(v.quat, 4)})</div>` +
-      `<div>rotation matrix R = [${[0, 3, 6].map((i) => list(v.R.slice(i, i + 3), 4)).join("; ")}]</div>`);
+    const point = `<b>${T(text, this.spec.site === "end_effector" ? "TCP" : "Tip")}</b>`;
+    parts.push(`<div>${T(text, "frame", { point, site: this.spec.site })}</div>` +
+      `<div>${T(text, "position", { p: `<span class="tcp-p">${list(v.p, 4)}</span>` })}</div>` +
+      `<div>${T(text, "quaternion", { quat: list(v.quat, 4) })}</div>` +
+      `<div>${T(text, "rotation", { R: [0, 3, 6].map((i) => list(v.R.slice(i, i + 3), 4)).join("; ") })}</div>`);
     if (v.sigma_pos) {
       const n = this.spec.jac_dofs.length;
       parts.push(`<div>J_pos (3x${n}): &sigma; = (${list(v.sigma_pos, 4)}) m/rad, w = <span class="armbook-w">${fmt(v.w_pos, 5)}</span></div>` +
         `<div>[J_pos; J_rot] (6x${n}): &sigma; = (${list(v.sigma6, 3)})</div>` +
-        `<div>smallest: J_pos ${fmt(v.sigma_pos[v.sigma_pos.length - 1], 4)}, 6x${n} <span class="armbook-sigma-min">${fmt(v.sigma6[v.sigma6.length - 1], 4)}</span>` +
-        `${v.sigma6[v.sigma6.length - 1] < 0.02 ? " &larr; (near) singular" : ""}</div>`);
+        `<div>${T(text, "smallest", { pos: fmt(v.sigma_pos[v.sigma_pos.length - 1], 4), n,
+          six: `<span class="armbook-sigma-min">${fmt(v.sigma6[v.sigma6.length - 1], 4)}</span>` })}` +
+        `${v.sigma6[v.sigma6.length - 1] < 0.02 ? T(text, "near_singular") : ""}</div>`);
     }
     return parts.join("");
   }
@@ -307,21 +313,21 @@ async function start() {
     api.loadMs = performance.now() - t0;
     api.version = mj.mj_versionString();
   } catch (err) {
-    for (const root of roots) setStatus(root, "failed", `Pre-rendered: MuJoCo could not start in this browser (${err.message}).`);
+    for (const root of roots) setStatus(root, "failed", T(JSON.parse(root.dataset.spec).text, "no_mujoco", { error: err.message }));
     throw err;
   }
   api.mujoco = mj;
   for (const root of roots) {
+    const text = JSON.parse(root.dataset.spec).text;
     try {
       const probe = document.createElement("canvas");
       if (!probe.getContext("webgl2") && !probe.getContext("webgl")) throw new Error("no WebGL in this browser");
       const demo = new LiveDemo(mj, root, JSON.parse(root.dataset.spec));
       api.demos.push(demo);
-      setStatus(root, "ready", `Live: MuJoCo ${api.version} runs this view in your browser; move the sliders. ` +
-        "The pre-rendered frames recorded in JupyterLab are folded below.");
+      setStatus(root, "ready", T(text, "live", { version: api.version }));
     } catch (err) {
       api.demos.push(null);
-      setStatus(root, "failed", `Pre-rendered: the live view could not start (${err.message}); the frames below were recorded in JupyterLab.`);
+      setStatus(root, "failed", T(text, "no_view", { error: err.message }));
     }
   }
   api.liveMs = performance.now();

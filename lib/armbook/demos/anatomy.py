@@ -21,6 +21,7 @@ from armbook.errors import InputValueError
 from armbook.frames import Pose, site_pose
 from armbook.interactive import Demo
 from armbook.joints import get_q
+from armbook.language import tr
 from armbook.models import joint_id
 from armbook.sliders import JointSliders
 from armbook.view import MujocoView, add_line
@@ -82,9 +83,9 @@ class GripperSlider:
         self.on_change = list(on_change or [])
         w0 = float(np.clip(get_q(data, self.joints).mean(), lower, upper))
         self.slider = widgets.FloatSlider(
-            value=w0, min=lower, max=upper, step=0.0005, readout_format=".4f", description="gripper [m]",
+            value=w0, min=lower, max=upper, step=0.0005, readout_format=".4f", description=tr("gripper [m]"),
             continuous_update=True, style={"description_width": "110px"}, layout=widgets.Layout(width="420px"),
-            tooltip="opening of each finger (both move together)",
+            tooltip=tr("opening of each finger (both move together)"),
         )
         self.slider.observe(self._moved, names="value")
         self._jids = list(self.fingers.joint_ids)
@@ -133,12 +134,14 @@ def tcp_readout_html(pose: Pose, notes: Sequence[str] = ()) -> str:
     rows = "".join("<tr>" + "".join(f'<td style="padding:0 6px;text-align:right">{v:.4f}</td>' for v in r) + "</tr>"
                    for r in R)
     extra = "".join(f"<div>{n}</div>" for n in notes)
+    position = f'<span class="tcp-p">{p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}</span>'
     return (
         '<div style="font-family:monospace;font-size:90%;line-height:1.4">'
-        f"<div><b>TCP</b> (site {TCP_SITE}) in the world frame</div>"
-        f'<div>position p = (<span class="tcp-p">{p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}</span>) m</div>'
-        f"<div>quaternion (w, x, y, z) = ({q[0]:.4f}, {q[1]:.4f}, {q[2]:.4f}, {q[3]:.4f})</div>"
-        '<div style="display:flex;align-items:center">rotation matrix R =&nbsp;'
+        "<div>" + tr("<b>TCP</b> (site {site}) in the world frame", site=TCP_SITE) + "</div>"
+        "<div>" + tr("position p = ({position}) m", position=position) + "</div>"
+        "<div>" + tr("quaternion (w, x, y, z) = ({w:.4f}, {x:.4f}, {y:.4f}, {z:.4f})", w=q[0], x=q[1], y=q[2], z=q[3])
+        + "</div>"
+        '<div style="display:flex;align-items:center">' + tr("rotation matrix R =") + "&nbsp;"
         f'<table style="border-left:1px solid #444;border-right:1px solid #444;margin:2px 0">{rows}</table></div>'
         f"{extra}</div>"
     )
@@ -174,10 +177,11 @@ def arm_explorer(keyframe: str = "home", opening: float = 0.015,
     gripper: GripperSlider | None = None
 
     def refresh(_=None) -> None:
-        notes = [f"angle between the J4 and J6 axes: {axis_angle_deg(data.xaxis[j4], data.xaxis[j6]):.1f}&deg;"]
+        notes = [tr("angle between the J4 and J6 axes: {angle:.1f}&deg;",
+                    angle=axis_angle_deg(data.xaxis[j4], data.xaxis[j6]))]
         if gripper is not None:
-            notes.append(f"gripper: each finger {gripper.opening:.4f} m out, gap between the pads "
-                         f"{gripper.pad_gap():.4f} m")
+            notes.append(tr("gripper: each finger {opening:.4f} m out, gap between the pads {gap:.4f} m",
+                            opening=gripper.opening, gap=gripper.pad_gap()))
         readout.value = tcp_readout_html(site_pose(model, data, TCP_SITE), notes)
 
     panel = JointSliders(model, data, view=view, joint_names=list(arm.names), on_change=[refresh])
@@ -186,7 +190,7 @@ def arm_explorer(keyframe: str = "home", opening: float = 0.015,
     refresh()
 
     legend = widgets.HTML(
-        '<div style="font-size:85%">Lines through the wrist centre: '
+        '<div style="font-size:85%">' + tr("Lines through the wrist centre:") + " "
         '<span style="color:#d926bf">&#9632; J4</span> '
         '<span style="color:#1aa626">&#9632; J5</span> '
         '<span style="color:#1a59f2">&#9632; J6</span></div>' if show_wrist_axes else "")

@@ -14,6 +14,7 @@ from armbook.dh import dh_frames_world, dh_table_from_model
 from armbook.frames import make_transform, transform_point
 from armbook.interactive import Demo
 from armbook.joints import get_q
+from armbook.language import tr
 from armbook.models import load, site_id
 from armbook.planar import fk_2link
 from armbook.plots import FigureView, xz_plane_axes
@@ -55,8 +56,8 @@ class TwoLinkPlot:
                                 angles="xy", scale_units="xy", scale=1, width=0.012, zorder=2)
         (self.tip,) = ax.plot([], [], "*", color="tab:red", ms=14, mec="k", zorder=3)
         ax.legend(handles=[
-            ax.plot([], [], color=LINK1_COLOUR, lw=3, label="link 1: L1 (sin q1, cos q1)")[0],
-            ax.plot([], [], color=LINK2_COLOUR, lw=3, label="link 2: L2 (sin(q1+q2), cos(q1+q2))")[0],
+            ax.plot([], [], color=LINK1_COLOUR, lw=3, label=tr("link 1: L1 (sin q1, cos q1)"))[0],
+            ax.plot([], [], color=LINK2_COLOUR, lw=3, label=tr("link 2: L2 (sin(q1+q2), cos(q1+q2))"))[0],
         ], loc="lower left", fontsize=7)
         self.title = ax.set_title("", fontsize=9)
 
@@ -71,8 +72,8 @@ class TwoLinkPlot:
         self.arrows.set_offsets([[0.0, 0.0], elbow])
         self.arrows.set_UVC([elbow[0], link2[0]], [elbow[1], link2[1]])
         self.tip.set_data([tip_formula[0]], [tip_formula[1]])
-        self.title.set_text(f"q = ({math.degrees(q1):.0f}°, {math.degrees(q2):.0f}°): "
-                            f"tip ({tip_formula[0]:.3f}, {tip_formula[1]:.3f}) m")
+        self.title.set_text(tr("q = ({q1:.0f}°, {q2:.0f}°): tip ({x:.3f}, {z:.3f}) m", q1=math.degrees(q1),
+                               q2=math.degrees(q2), x=tip_formula[0], z=tip_formula[1]))
         self.view.refresh()
         return tip_formula, tip_transforms
 
@@ -89,9 +90,9 @@ def two_link_fk(L1: float = 0.3, L2: float = 0.3, q_deg=(45.0, -30.0)) -> Demo:
         q = np.radians([controls["q1"].value, controls["q2"].value])
         by_formula, by_transforms = plot.draw(q)
         gap = np.abs(by_formula - by_transforms).max()
-        readout.value = (f"formula: (x, z) = {_xyz(by_formula)} m<br>"
-                         f"transforms: (x, z) = {_xyz(by_transforms)} m<br>"
-                         f"largest difference {gap:.1e} m")
+        readout.value = "<br>".join([tr("formula: (x, z) = {p} m", p=_xyz(by_formula)),
+                                     tr("transforms: (x, z) = {p} m", p=_xyz(by_transforms)),
+                                     tr("largest difference {gap:.1e} m", gap=gap)])
 
     for s in controls.values():
         s.observe(redraw, names="value")
@@ -135,12 +136,14 @@ def arm6_dh_frames(axis_length: float = 0.15, camera=None, link_alpha: float = 0
     def report(q) -> None:
         q_now = get_q(data, joints)
         if fk is None:
-            label, T_tool = "tool by DH", dh_frames_world(table, q_now)[-1] @ table.T_dhn_site
+            T_tool = dh_frames_world(table, q_now)[-1] @ table.T_dhn_site
         else:
-            label, T_tool = "tool by your FK", np.asarray(fk(q_now), dtype=float)
+            T_tool = np.asarray(fk(q_now), dtype=float)
         p_mine, p_mj = T_tool[:3, 3], data.site_xpos[ee]
-        readout.value = (f"{label}: {_xyz(p_mine)} m<br>tool by MuJoCo: {_xyz(p_mj)} m<br>"
-                         f"largest difference {np.abs(p_mine - p_mj).max():.1e} m")
+        mine = (tr("tool by DH: {p} m", p=_xyz(p_mine)) if fk is None else
+                tr("tool by your FK: {p} m", p=_xyz(p_mine)))
+        readout.value = "<br>".join([mine, tr("tool by MuJoCo: {p} m", p=_xyz(p_mj)),
+                                     tr("largest difference {gap:.1e} m", gap=np.abs(p_mine - p_mj).max())])
 
     panel = JointSliders(model, data, view=view, joint_names=[j.name for j in joints], on_change=[report])
     panel.set(panel.q)

@@ -25,6 +25,7 @@ from armbook.frames import (
     xyz_yaw_transform,
 )
 from armbook.interactive import Demo
+from armbook.language import tr
 from armbook.models import name_to_id
 from armbook.sliders import value_slider
 from armbook.studies.ch02_pose_and_frames import HOVER_KEYFRAME, PICK_POS_BASE
@@ -89,9 +90,9 @@ def base_frames_explorer(keyframe: str = HOVER_KEYFRAME, pick_base=PICK_POS_BASE
     fade = _fade_bodies(model, [base.body, name_to_id(model, "body", "link1")], 0.35)
 
     controls = {
-        "x": value_slider("base x [m]", 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
-        "y": value_slider("base y [m]", 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
-        "yaw": value_slider("base yaw [deg]", 0.0, -180.0, 180.0, 1.0, ".0f", label_width="90px"),
+        "x": value_slider(tr("base x [m]"), 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
+        "y": value_slider(tr("base y [m]"), 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
+        "yaw": value_slider(tr("base yaw [deg]"), 0.0, -180.0, 180.0, 1.0, ".0f", label_width="90px"),
         "j1": value_slider("j1 [deg]", round(math.degrees(arm.q[0]), 9), math.degrees(j1.lower), math.degrees(j1.upper), 1.0, ".0f",
                            label_width="90px"),
     }
@@ -116,19 +117,20 @@ def base_frames_explorer(keyframe: str = HOVER_KEYFRAME, pick_base=PICK_POS_BASE
         p_tcp_base = transform_point(invert_transform(state["T_world_base"]), p_tcp_world)
         readout.value = (
             "<div style='font-family:monospace;font-size:12px'>"
-            f"pick in base:&nbsp; {_vec(p_pick_base)} (fixed)<br>"
-            f"pick in world: {_vec(state['p_pick_world'])}<br>"
-            f"TCP in base:&nbsp;&nbsp; {_vec(p_tcp_base)}<br>"
-            f"TCP in world:&nbsp; {_vec(p_tcp_world)}<br>"
-            f"T_world_base:{_matrix_html(state['T_world_base'])}</div>"
+            + tr("pick in base:&nbsp; {p} (fixed)", p=_vec(p_pick_base)) + "<br>"
+            + tr("pick in world: {p}", p=_vec(state["p_pick_world"])) + "<br>"
+            + tr("TCP in base:&nbsp;&nbsp; {p}", p=_vec(p_tcp_base)) + "<br>"
+            + tr("TCP in world:&nbsp; {p}", p=_vec(p_tcp_world)) + "<br>"
+            + f"T_world_base:{_matrix_html(state['T_world_base'])}</div>"
         )
 
     for s in controls.values():
         s.observe(update, names="value")
     update()
-    legend = widgets.HTML("<div style='font-size:12px'>arrows: <b style='color:#d11'>x</b> "
-                          "<b style='color:#1b1'>y</b> <b style='color:#24f'>z</b>; long thin = world, thick = base, "
-                          "short = tool (TCP); yellow ball = pick point</div>")
+    legend = widgets.HTML("<div style='font-size:12px'>"
+                          + tr("arrows: <b style='color:#d11'>x</b> <b style='color:#1b1'>y</b> "
+                               "<b style='color:#24f'>z</b>; long thin = world, thick = base, short = tool (TCP); "
+                               "yellow ball = pick point") + "</div>")
     box = widgets.HBox([widgets.VBox([view.image, legend]), widgets.VBox([*controls.values(), readout])])
     demo = Demo(box, images=[view.image], controls=controls, caption=readout)
     demo.view, demo.base, demo.model, demo.data = view, base, model, data  # for tests and curious readers

@@ -17,6 +17,7 @@ from armbook.errors import InputValueError
 from armbook.ik import IKResult, IKSolver
 from armbook.ik_analytic import AnalyticIK, SphericalWristIK
 from armbook.interactive import Demo
+from armbook.language import N_, tr
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import value_slider
 from armbook.view import FreeCamera, MujocoView, add_arrow, add_sphere
@@ -26,6 +27,9 @@ FAIL_RGBA = (0.9, 0.15, 0.15, 0.8)
 
 #: A view from the arm's front left, a little above the shoulder, that frames the whole reach.
 CAMERA = FreeCamera(lookat=(-0.2, 0.0, 0.32), distance=1.35, azimuth=65.0, elevation=-24.0)
+
+#: How an IKResult's reason (a code word that programs compare) is shown to the reader.
+REASON_LABELS = {"converged": N_("converged"), "stalled": N_("stalled"), "max_iter": N_("max_iter")}
 
 
 class ConvergencePlot:
@@ -37,8 +41,8 @@ class ConvergencePlot:
         ax.set_yscale("log")
         ax.set_xlim(0, max_iter)
         ax.set_ylim(1e-6, 2.0)
-        ax.set_xlabel("iteration")
-        ax.set_ylabel("position error [m]")
+        ax.set_xlabel(tr("iteration"))
+        ax.set_ylabel(tr("position error [m]"))
         ax.axhline(tol, color="0.5", ls="--", lw=1)
         ax.text(max_iter, tol * 1.3, "tol", ha="right", va="bottom", fontsize=8, color="0.4")
         ax.grid(True, which="major", lw=0.3)
@@ -50,7 +54,8 @@ class ConvergencePlot:
         h = np.maximum(result.history, 1e-7)
         self.line.set_data(np.arange(len(h)), h)
         self.line.set_color("tab:green" if result.success else "tab:red")
-        self.title.set_text(f"{result.reason}: {result.iterations} iterations")
+        self.title.set_text(tr("{reason}: {iterations} iterations", iterations=result.iterations,
+                               reason=tr(REASON_LABELS.get(result.reason, result.reason))))
         self.view.refresh()
 
 
@@ -87,10 +92,12 @@ def follow_target(start=(-0.35, 0.15, 0.30), *, keyframe: str = "ik_start", lam:
         plot.draw(result)
         colour = "green" if result.success else "#c00"
         q_deg = ", ".join(f"{round(math.degrees(v))}" for v in result.q)  # round(): never "-0"
-        readout.value = (f"<b style='color:{colour}'>{'reached' if result.success else 'NOT reached'}</b> "
-                         f"target ({target[0]:.2f}, {target[1]:.2f}, {target[2]:.2f}) m &middot; "
-                         f"{result.iterations} iterations &middot; residual {result.residual * 1000:.3g} mm<br>"
-                         f"q = ({q_deg}) deg<br><span style='font-size:90%'>{html.escape(result.message)}</span>")
+        verdict = tr("reached") if result.success else tr("NOT reached")
+        where = tr("target ({x:.2f}, {y:.2f}, {z:.2f}) m &middot; {iterations} iterations &middot; residual "
+                   "{residual:.3g} mm", x=target[0], y=target[1], z=target[2], iterations=result.iterations,
+                   residual=result.residual * 1000)
+        readout.value = (f"<b style='color:{colour}'>{verdict}</b> {where}<br>{tr('q = ({q}) deg', q=q_deg)}<br>"
+                         f"<span style='font-size:90%'>{html.escape(result.message)}</span>")
 
     for s in controls.values():
         s.observe(resolve, names="value")
@@ -124,7 +131,7 @@ def solution_browser(T_world_tcp, *, camera: str | FreeCamera = CAMERA) -> Demo:
 
     view = MujocoView(model, data, camera=camera, overlays=[marker])
     readout = widgets.HTML()
-    index = widgets.IntSlider(value=0, min=0, max=len(result.solutions) - 1, description="solution",
+    index = widgets.IntSlider(value=0, min=0, max=len(result.solutions) - 1, description=tr("solution"),
                               continuous_update=True, style={"description_width": "70px"},
                               layout=widgets.Layout(width="320px"))
 
@@ -150,12 +157,13 @@ def solutions_table(result: AnalyticIK, highlight: int | None = None) -> str:
         cells = "".join(
             f"<td style='text-align:right;{'color:#c00;' if n in s.limit_breaks else ''}'>{math.degrees(v) + 0.0:.1f}</td>"
             for n, v in zip(names, np.round(s.q, 10)))
-        status = ("<span style='color:green'>ok</span>" if s.within_limits
-                  else f"<span style='color:#c00'>breaks {', '.join(s.limit_breaks)}</span>")
+        status = (f"<span style='color:green'>{tr('ok')}</span>" if s.within_limits
+                  else f"<span style='color:#c00'>{tr('breaks {joints}', joints=', '.join(s.limit_breaks))}</span>")
         rows.append(f"<tr style='{style}'><td>{k}</td><td>{s.branch}</td>{cells}<td>{status}</td></tr>")
     return (f"<div style='font-size:85%'>{html.escape(result.reason)}</div>"
-            f"<table style='font-size:80%;border-collapse:collapse'><tr><th>#</th><th>branch</th>{head}"
-            f"<th>limits</th></tr>{''.join(rows)}</table><div style='font-size:80%'>angles in degrees</div>")
+            f"<table style='font-size:80%;border-collapse:collapse'><tr><th>#</th><th>{tr('branch')}</th>{head}"
+            f"<th>{tr('limits')}</th></tr>{''.join(rows)}</table>"
+            f"<div style='font-size:80%'>{tr('angles in degrees')}</div>")
 
 
 # --- static figures for the chapter --------------------------------------------------------
@@ -167,15 +175,16 @@ def convergence_figure(panels: Mapping[str, Mapping[str, IKResult]], tol: float)
     axes = fig.subplots(1, len(panels), squeeze=False)[0]
     for ax, (title, runs) in zip(axes, panels.items()):
         for label, result in runs.items():
-            ax.semilogy(np.maximum(result.history, 1e-9), "-", lw=1.5,
-                        label=f"{label} ({result.iterations}{'' if result.success else ', failed'})")
+            legend = (f"{label} ({result.iterations})" if result.success
+                      else tr("{label} ({iterations}, failed)", label=label, iterations=result.iterations))
+            ax.semilogy(np.maximum(result.history, 1e-9), "-", lw=1.5, label=legend)
         ax.axhline(tol, color="0.4", ls="--", lw=1)
-        ax.set_xlabel("iteration")
-        ax.set_ylabel("position error [m]")
+        ax.set_xlabel(tr("iteration"))
+        ax.set_ylabel(tr("position error [m]"))
         ax.set_title(title, fontsize=10)
         ax.grid(True, which="major", lw=0.3)
-        ax.legend(fontsize=7, title="(iterations)", title_fontsize=7)
-    return StaticFigure(fig, "convergence: " + "; ".join(panels))
+        ax.legend(fontsize=7, title=tr("(iterations)"), title_fontsize=7)
+    return StaticFigure(fig, tr("convergence: {panels}", panels="; ".join(panels)))
 
 
 def count_histogram_figure(counts: Sequence[int], max_count: int = 8) -> StaticFigure:
@@ -189,8 +198,8 @@ def count_histogram_figure(counts: Sequence[int], max_count: int = 8) -> StaticF
         if f:
             ax.text(b.get_x() + b.get_width() / 2, f, str(f), ha="center", va="bottom", fontsize=8)
     ax.set_xticks(np.arange(max_count + 1))
-    ax.set_xlabel("solutions within the joint limits")
-    ax.set_ylabel("poses")
-    ax.set_title(f"{len(counts)} random reachable poses of arm6", fontsize=10)
+    ax.set_xlabel(tr("solutions within the joint limits"))
+    ax.set_ylabel(tr("poses"))
+    ax.set_title(tr("{n} random reachable poses of arm6", n=len(counts)), fontsize=10)
     ax.set_ylim(0, freq.max() * 1.15)
-    return StaticFigure(fig, f"solution counts over {len(counts)} poses")
+    return StaticFigure(fig, tr("solution counts over {n} poses", n=len(counts)))

@@ -31,6 +31,7 @@ from armbook.arm import ArmState
 from armbook.fk import KinematicChain
 from armbook.interactive import Demo
 from armbook.jacobian import ellipse_outline, force_ellipsoid, manipulability, task_rows
+from armbook.language import N_, tr, translated
 from armbook.models import body_id, site_id
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.sliders import JointSliders
@@ -49,6 +50,20 @@ VELOCITY_SCALE = 0.4
 #: Semi-axis arrows of the position ellipsoid, largest σ first: red, green, blue.
 AXIS_RGBA = ((0.90, 0.15, 0.15, 1.0), (0.10, 0.70, 0.20, 1.0), (0.15, 0.35, 0.95, 1.0))
 ELLIPSOID_RGBA = (0.95, 0.75, 0.20, 0.22)
+
+#: Curve labels, figure titles and scrubber titles that chapter 6's notebook passes to these demos
+#: and figures. Its code cells are the same in both editions, so they are marked here, and shown in
+#: the reader's language by :func:`armbook.language.translated`; any other text is shown as given.
+NOTEBOOK_TEXT = (
+    N_("forward (position)"),
+    N_("central (position)"),
+    N_("rotation, forward (log map)"),
+    N_("planar arm with the elbow bent, q = (20°, -90°, 60°)"),
+    N_("Sweep j2 with j3 = 0: the ellipse collapses at j2 = 0"),
+    N_("Sweep j3 at the chapter's j1, j2"),
+    N_("Sweep the elbow j3: the position ellipsoid flattens"),
+    N_("Sweep the wrist pitch j5: the 6x6 loses rank at j5 = 0"),
+)
 
 
 def _hex(rgba) -> str:
@@ -79,6 +94,10 @@ class JacobianDemo(Demo):
         self.arm, self.view, self.panel, self.plot = arm, view, panel, plot
         self.model, self.data = arm.model, arm.data
         self.jacobian = jacobian
+
+    def offline(self, name: str, values, title: str | None = None, hold=None) -> "JacobianDemo":
+        """:meth:`Demo.offline`, with the chapter's scrubber titles in the reader's language."""
+        return super().offline(name, values, title=translated(title), hold=hold)
 
     @property
     def J_pos(self) -> np.ndarray:
@@ -134,7 +153,7 @@ class PlanarEllipsePlot:
             line.set_data(ends[:, 0], ends[:, 1])
         self.columns.set_offsets(np.repeat(tip[None, :], J_xz.shape[1], axis=0))
         self.columns.set_UVC(self.scale * J_xz[0], self.scale * J_xz[1])
-        self.title.set_text(f"ellipse {{J q̇ : |q̇| = 1}} (x{self.scale:g}), w = {m.w:.3f}")
+        self.title.set_text(tr("ellipse {{J q̇ : |q̇| = 1}} (x{scale:g}), w = {w:.3f}", scale=self.scale, w=m.w))
         self.view.refresh()  # the first refresh solves the layout once (FigureView.freeze_layout)
 
 
@@ -149,12 +168,14 @@ def planar_readout_html(q, J_pos: np.ndarray) -> str:
     return (
         '<div style="font-family:monospace;font-size:90%;line-height:1.4">'
         f"<div>q = ({', '.join(f'{math.degrees(v):.1f}' for v in q)})&deg;</div>"
-        f"<div>columns at the tip (arrows x{VELOCITY_SCALE:g}): {cols}</div>"
+        "<div>" + tr("columns at the tip (arrows x{scale:g}): {columns}", scale=VELOCITY_SCALE, columns=cols) + "</div>"
         f'<table style="margin:2px 0"><tr><td></td><td>j1</td><td>j2</td><td>j3</td></tr>{rows}</table>'
-        f"<div>x/z rows: &sigma; = ({m2.sigma[0]:.4f}, {m2.sigma[1]:.4f}) m/rad, "
-        f"w = &sigma;<sub>1</sub>&sigma;<sub>2</sub> = {m2.w:.4f}, &sigma;<sub>1</sub>/&sigma;<sub>2</sub> = {cond}</div>"
-        f"<div style='color:#777'>all 3 rows: &sigma; = ({m3.sigma[0]:.4f}, {m3.sigma[1]:.4f}, {m3.sigma[2]:.4f}): "
-        "the last is the zero y-row, not a singularity</div></div>"
+        "<div>" + tr("x/z rows: &sigma; = ({s1:.4f}, {s2:.4f}) m/rad, w = &sigma;<sub>1</sub>&sigma;<sub>2</sub> = "
+                     "{w:.4f}, &sigma;<sub>1</sub>/&sigma;<sub>2</sub> = {condition}",
+                     s1=m2.sigma[0], s2=m2.sigma[1], w=m2.w, condition=cond) + "</div>"
+        "<div style='color:#777'>" + tr("all 3 rows: &sigma; = ({s1:.4f}, {s2:.4f}, {s3:.4f}): the last is the zero "
+                                        "y-row, not a singularity", s1=m3.sigma[0], s2=m3.sigma[1], s3=m3.sigma[2])
+        + "</div></div>"
     )
 
 
@@ -231,13 +252,15 @@ def arm6_readout_html(q, J_pos: np.ndarray, J_rot: np.ndarray) -> str:
     return (
         '<div style="font-family:monospace;font-size:90%;line-height:1.4">'
         f"<div>q = ({', '.join(f'{math.degrees(v):.1f}' for v in q)})&deg;</div>"
-        f"<div>TCP arrows (x{VELOCITY_SCALE:g}): {axes}</div>"
+        "<div>" + tr("TCP arrows (x{scale:g}): {axes}", scale=VELOCITY_SCALE, axes=axes) + "</div>"
         f"<div>J_pos (3x6): &sigma; = ({', '.join(f'{s:.4f}' for s in mp.sigma)}) m/rad, "
         f"w = {mp.w:.5f}</div>"
         f"<div>[J_pos; J_rot] (6x6): &sigma; = ({', '.join(f'{s:.3f}' for s in m6.sigma)})</div>"
-        f"<div>smallest: J_pos {mp.sigma[-1]:.4f}, 6x6 {m6.sigma[-1]:.4f}"
-        f"{' &larr; (near) singular' if m6.sigma[-1] < 0.02 else ''}</div>"
-        "<div style='color:#777'>(the 6x6 mixes m/rad and rad/rad rows: its &sigma; depend on the length unit)</div>"
+        "<div>" + (tr("smallest: J_pos {pos:.4f}, 6x6 {full:.4f} &larr; (near) singular", pos=mp.sigma[-1],
+                      full=m6.sigma[-1]) if m6.sigma[-1] < 0.02 else
+                   tr("smallest: J_pos {pos:.4f}, 6x6 {full:.4f}", pos=mp.sigma[-1], full=m6.sigma[-1])) + "</div>"
+        "<div style='color:#777'>" + tr("(the 6x6 mixes m/rad and rad/rad rows: its &sigma; depend on the length "
+                                        "unit)") + "</div>"
         "</div>"
     )
 
@@ -291,13 +314,13 @@ def fd_error_figure(eps: np.ndarray, errors: Mapping[str, np.ndarray], u: float 
     for label, err in errors.items():
         key = next((k for k in ("rotation", "central", "forward") if k in label), "forward")
         colour, marker = styles[key]
-        ax.loglog(eps, np.maximum(err, 1e-17), marker=marker, ms=3.5, lw=1.2, color=colour, label=label)
+        ax.loglog(eps, np.maximum(err, 1e-17), marker=marker, ms=3.5, lw=1.2, color=colour, label=translated(label))
     e = np.asarray(eps, float)
     first = {k: next(v for lbl, v in errors.items() if k in lbl and "rotation" not in lbl) for k in ("forward", "central")}
-    ax.loglog(e, first["forward"][0] * e / e[0], "--", color="tab:blue", lw=0.8, alpha=0.7, label="slope 1 (truncation)")
+    ax.loglog(e, first["forward"][0] * e / e[0], "--", color="tab:blue", lw=0.8, alpha=0.7, label=tr("slope 1 (truncation)"))
     ax.loglog(e, first["central"][0] * (e / e[0]) ** 2, "--", color="tab:orange", lw=0.8, alpha=0.7,
-              label="slope 2 (truncation)")
-    ax.loglog(e, u / e, ":", color="0.3", lw=1.0, label="slope -1: u/ε (round-off)")
+              label=tr("slope 2 (truncation)"))
+    ax.loglog(e, u / e, ":", color="0.3", lw=1.0, label=tr("slope -1: u/ε (round-off)"))
     for step, colour, name in ((math.sqrt(u), "tab:blue", r"$\sqrt{u}$"), (u ** (1 / 3), "tab:orange", r"$u^{1/3}$")):
         ax.axvline(step, color=colour, ls=":", lw=1.2)
         ax.text(step, 2e-16, f" {name} = {step:.1e}", color=colour, fontsize=8, ha="right", va="bottom",
@@ -305,11 +328,11 @@ def fd_error_figure(eps: np.ndarray, errors: Mapping[str, np.ndarray], u: float 
     ax.set_ylim(1e-16, 1e3)
     ax.set_xlim(e.min() / 1.5, e.max() * 1.5)
     ax.invert_xaxis()
-    ax.set_xlabel("step ε [rad] (smaller to the right)")
-    ax.set_ylabel("max |J_fd - J_mujoco| [m/rad or rad/rad]")
+    ax.set_xlabel(tr("step ε [rad] (smaller to the right)"))
+    ax.set_ylabel(tr("max |J_fd - J_mujoco| [m/rad or rad/rad]"))
     ax.grid(True, which="major", lw=0.3)
     ax.legend(fontsize=7, loc="upper right", ncol=2)
-    return StaticFigure(fig, "finite-difference error against the step")
+    return StaticFigure(fig, tr("finite-difference error against the step"))
 
 
 def linearisation_figure(norms: np.ndarray, errors: Mapping[str, np.ndarray],
@@ -320,9 +343,9 @@ def linearisation_figure(norms: np.ndarray, errors: Mapping[str, np.ndarray],
     fig = Figure(figsize=(6.4, 3.6), dpi=DPI, layout="constrained")
     ax = fig.add_subplot()
     for (label, err), colour in zip(errors.items(), ("tab:blue", "tab:red", "tab:green")):
-        ax.loglog(norms, err, "o-", ms=3, lw=1.2, color=colour, label=label)
+        ax.loglog(norms, err, "o-", ms=3, lw=1.2, color=colour, label=translated(label))
     first = next(iter(errors.values()))
-    ax.loglog(norms, first[0] * np.asarray(norms) / norms[0], "--", color="0.4", lw=0.8, label="slope 1")
+    ax.loglog(norms, first[0] * np.asarray(norms) / norms[0], "--", color="0.4", lw=0.8, label=tr("slope 1"))
     for level in levels:
         ax.axhline(level, color="0.5", ls=":", lw=1)
         ax.text(norms[0], level * 1.15, f"{100 * level:g} %", fontsize=8, color="0.3")
@@ -330,7 +353,7 @@ def linearisation_figure(norms: np.ndarray, errors: Mapping[str, np.ndarray],
     ax.set_ylabel("‖Δx_true - J Δq‖ / ‖Δx_true‖")
     ax.grid(True, which="major", lw=0.3)
     ax.legend(fontsize=8, loc="lower right")
-    return StaticFigure(fig, "relative error of the linear prediction")
+    return StaticFigure(fig, tr("relative error of the linear prediction"))
 
 
 def velocity_force_figure(J_xz: np.ndarray, label: str = "") -> StaticFigure:
@@ -345,14 +368,14 @@ def velocity_force_figure(J_xz: np.ndarray, label: str = "") -> StaticFigure:
     t = np.linspace(0.0, 2 * np.pi, 181)
     circle = np.vstack([np.cos(t), np.sin(t)])
     fig = Figure(figsize=(6.4, 3.2), dpi=DPI, layout="constrained")
-    panels = ((m.axes, "velocity ellipse: axes σ_i u_i", "m/s per rad/s"),
-              (fe.axes, "force ellipse: axes u_i / σ_i", "N per N·m"))
+    panels = ((m.axes, tr("velocity ellipse: axes σ_i u_i"), tr("m/s per rad/s")),
+              (fe.axes, tr("force ellipse: axes u_i / σ_i"), tr("N per N·m")))
     for i, (axes, title, unit) in enumerate(panels):
         ax = fig.add_subplot(1, 2, i + 1)
         outline = axes @ circle
         ax.fill(outline[0], outline[1], facecolor=("tab:purple", "tab:red")[i], alpha=0.18, edgecolor="0.3")
         for k, colour in enumerate(("tab:red", "tab:blue")):
-            ax.plot([0, axes[0, k]], [0, axes[1, k]], color=colour, lw=1.6, label=f"axis {k + 1}: {np.linalg.norm(axes[:, k]):.3g}")
+            ax.plot([0, axes[0, k]], [0, axes[1, k]], color=colour, lw=1.6, label=tr("axis {k}: {length:.3g}", k=k + 1, length=np.linalg.norm(axes[:, k])))
         r = 1.1 * float(np.abs(outline).max())
         ax.set_xlim(-r, r)
         ax.set_ylim(-r, r)
@@ -364,5 +387,5 @@ def velocity_force_figure(J_xz: np.ndarray, label: str = "") -> StaticFigure:
         ax.legend(fontsize=7, loc="upper left")
         ax.set_title(title, fontsize=9)
     if label:
-        fig.suptitle(label, fontsize=9)
-    return StaticFigure(fig, "velocity and force ellipses")
+        fig.suptitle(translated(label), fontsize=9)
+    return StaticFigure(fig, tr("velocity and force ellipses"))

@@ -21,7 +21,8 @@ import numpy as np
 from armbook.arm import ArmState
 from armbook.grasp import BlockTask
 from armbook.interactive import Demo
-from armbook.motion_plan import PathProfile, PickPlacePlanner, Plan, path_profile
+from armbook.language import N_, tr
+from armbook.motion_plan import PathProfile, PickPlacePlanner, Plan, path_profile, segment_label
 from armbook.physics import RECORD_RATE, RunResult, Simulation
 from armbook.plots import FigureView
 from armbook.sliders import value_slider
@@ -36,6 +37,7 @@ PATH_WIDTH_PX = 2.0
 #: Largest distance (m) of the drawn tool path from the planned one (the polyline is thinned to it).
 PATH_TOLERANCE = 0.0005
 JOINT_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
+
 
 
 def thin_polyline(points: np.ndarray, tolerance: float) -> np.ndarray:
@@ -72,9 +74,9 @@ class PathPlots:
         (self.speed,) = axes[1].plot([], [], lw=1.1, color="k")
         (self.sigma,) = axes[2].plot([], [], lw=1.1, color="tab:blue")
         (self.margin,) = axes[3].plot([], [], lw=1.1, color="tab:green")
-        labels = ("q [deg]", "tool [m/s]", "σ_min", "limit margin")
+        labels = ("q [deg]", N_("tool [m/s]"), "σ_min", N_("limit margin"))
         for ax, label in zip(axes, labels):
-            ax.set_ylabel(label, fontsize=8)
+            ax.set_ylabel(tr(label), fontsize=8)
             ax.grid(True, lw=0.3)
             ax.tick_params(labelsize=8)
         axes[0].legend(fontsize=6, ncol=6, loc="upper center", bbox_to_anchor=(0.5, 1.45), frameon=False)
@@ -117,18 +119,18 @@ class PickPlacePanel:
         self.result: RunResult | None = None
         self.tool_path = np.zeros((0, 3))
         self.controls = {
-            "block x": value_slider("block x [m]", task.block_xy[0], -0.45, 0.45, 0.01, ".2f"),
-            "block y": value_slider("block y [m]", task.block_xy[1], -0.45, 0.45, 0.01, ".2f"),
-            "block yaw": value_slider("block yaw [deg]", math.degrees(task.block_yaw), -45.0, 45.0, 1.0, ".0f"),
-            "place x": value_slider("place x [m]", task.place_xy[0], -0.45, 0.45, 0.01, ".2f"),
-            "place y": value_slider("place y [m]", task.place_xy[1], -0.45, 0.45, 0.01, ".2f"),
+            "block x": value_slider(tr("block x [m]"), task.block_xy[0], -0.45, 0.45, 0.01, ".2f"),
+            "block y": value_slider(tr("block y [m]"), task.block_xy[1], -0.45, 0.45, 0.01, ".2f"),
+            "block yaw": value_slider(tr("block yaw [deg]"), math.degrees(task.block_yaw), -45.0, 45.0, 1.0, ".0f"),
+            "place x": value_slider(tr("place x [m]"), task.place_xy[0], -0.45, 0.45, 0.01, ".2f"),
+            "place y": value_slider(tr("place y [m]"), task.place_xy[1], -0.45, 0.45, 0.01, ".2f"),
         }
         self.view = MujocoView(self.sim.model, self.shown.data, camera=camera, overlays=[self._markers])
         self.plots = PathPlots()
         self.readout = widgets.HTML()
         self.verdict = widgets.HTML()
         self.time = value_slider("t [s]", 0.0, 0.0, 1.0, 0.1, ".1f")
-        self.play = widgets.Button(description="play the run")
+        self.play = widgets.Button(description=tr("play the run"))
         self._quiet = False
         for slider in self.controls.values():
             slider.continuous_update = False  # a change plans and simulates (about half a second)
@@ -169,20 +171,23 @@ class PickPlacePanel:
             self.shown.go_to_keyframe("home")
             yaw = task.block_yaw
             self.shown.set_free_joint("block_free", task.block_centre, [math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)])
-            text = "no run to show: the task was refused before any motion (see below)"
+            text = tr("no run to show: the task was refused before any motion (see below)")
         else:
             k = min(len(self.result.t) - 1, int(round(t * RECORD_RATE)))
             self.shown.load_qpos(self.result.qpos[k])
             p = self.result.p_block[k]
-            held = f" &middot; slip in the gripper {self.result.slip[k] * 1000:.1f} mm" if self.result.held[k] else ""
-            text = (f"t = {t:.1f} s ({self._segment(t)}) &middot; block centre ({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f}) m"
-                    f"{held}")
+            held = (" &middot; " + tr("slip in the gripper {slip:.1f} mm", slip=self.result.slip[k] * 1000)
+                    if self.result.held[k] else "")
+            text = tr("t = {t:.1f} s ({segment}) &middot; block centre ({x:.3f}, {y:.3f}, {z:.3f}) m", t=t,
+                      segment=self._segment(t), x=p[0], y=p[1], z=p[2]) + held
         self.view.update()
         if plots:
             self.plots.show_time(t)
-        self.readout.value = (f"{text}<br><span style='font-size:90%'>task: block ({task.block_xy[0]:.2f}, "
-                              f"{task.block_xy[1]:.2f}) m, yaw {math.degrees(task.block_yaw):.0f} deg &rarr; place "
-                              f"({task.place_xy[0]:.2f}, {task.place_xy[1]:.2f}) m</span>")
+        self.readout.value = (f"{text}<br><span style='font-size:90%'>"
+                              + tr("task: block ({bx:.2f}, {by:.2f}) m, yaw {yaw:.0f} deg &rarr; place ({px:.2f}, "
+                                   "{py:.2f}) m", bx=task.block_xy[0], by=task.block_xy[1],
+                                   yaw=math.degrees(task.block_yaw), px=task.place_xy[0], py=task.place_xy[1])
+                              + "</span>")
 
     def play_run(self, frames: int = 40) -> None:
         """Step the picture through the run (``frames`` pictures), ending where the time slider was."""
@@ -196,8 +201,8 @@ class PickPlacePanel:
     def _segment(self, t: float) -> str:
         for seg in self.plan.segments:
             if t <= seg.t[-1]:
-                return seg.name
-        return "settling"
+                return segment_label(seg.name)
+        return tr("settling")
 
     def _markers(self, scene: mujoco.MjvScene) -> None:
         task = self.task()
@@ -213,7 +218,7 @@ class PickPlacePanel:
                     caption=self.readout)
         demo.view, demo.panel = self.view, self  # for tests and benchmarks
         if self.result is not None:
-            demo.offline("t", np.round(np.linspace(0.0, self.time.max, frames), 1), title="The recorded run: drag through time")
+            demo.offline("t", np.round(np.linspace(0.0, self.time.max, frames), 1), title=tr("The recorded run: drag through time"))
         return demo
 
 

@@ -23,6 +23,7 @@ from matplotlib.figure import Figure
 from armbook.arm import ArmState
 from armbook.ik import IKResult
 from armbook.interactive import Demo
+from armbook.language import N_, cjk_font, pad, text_width, tr
 from armbook.plots import DPI, FigureView, StaticFigure
 from armbook.redundancy import limit_margins
 from armbook.self_motion import SelfMotion, SelfMotionPath
@@ -33,9 +34,12 @@ from armbook.view import MujocoView, add_sphere
 #: One colour per variant, used in every figure of the chapter.
 COLOURS = {"no bias": "0.45", "naive": "tab:red", "projected": "tab:blue", "projected, then settled": "tab:green"}
 STYLES = {"no bias": ":", "naive": "--", "projected": "-", "projected, then settled": "-."}
+#: The variants' names as the legends show them (the keys stay English: code compares them).
+VARIANT_LABELS = (N_("no bias"), N_("naive"), N_("projected"), N_("projected, then settled"))
 
 
 HOLD_RGBA = (0.95, 0.6, 0.05, 0.9)
+
 
 
 def _colour(name: str) -> str:
@@ -54,35 +58,37 @@ def iteration_figure(runs: Mapping[str, IKResult], margins: Mapping[str, Sequenc
     ax, bx = fig.subplots(1, 2)
     for name, r in runs.items():
         ax.semilogy(np.maximum(r.history, 1e-7), STYLES.get(name, "-"), color=_colour(name), lw=1.6,
-                    label=f"{name} ({r.reason}, {r.iterations} it.)")
+                    label=tr("{name} ({reason}, {iterations} it.)", name=tr(name), reason=r.reason,
+                             iterations=r.iterations))
     ax.set_xlim(0, show_iterations)
     ax.axhline(tol, color="0.6", lw=0.8)
-    ax.text(show_iterations, tol * 1.25, "tol", ha="right", va="bottom", fontsize=7, color="0.4")
+    ax.text(show_iterations, tol * 1.25, tr("tol"), ha="right", va="bottom", fontsize=7, color="0.4")
     if equilibrium is not None:
         ax.axhline(equilibrium, color=_colour("naive"), lw=0.8, alpha=0.6)
-        ax.text(show_iterations * 0.3, equilibrium * 1.3, f"predicted resting distance |e*| = {equilibrium * 100:.2f} cm",
+        ax.text(show_iterations * 0.3, equilibrium * 1.3,
+                tr("predicted resting distance |e*| = {distance:.2f} cm", distance=equilibrium * 100),
                 fontsize=7, color=_colour("naive"))
-    ax.set_xlabel("iteration")
-    ax.set_ylabel("distance to the target [m]")
-    ax.set_title("the task", fontsize=10)
+    ax.set_xlabel(tr("iteration"))
+    ax.set_ylabel(tr("distance to the target [m]"))
+    ax.set_title(tr("the task"), fontsize=10)
     ax.grid(True, which="major", lw=0.3)
     ax.legend(fontsize=7, loc="center right")
     for name, m in margins.items():
-        bx.plot(np.arange(len(m)), m, STYLES.get(name, "-"), color=_colour(name), lw=1.6, label=name)
+        bx.plot(np.arange(len(m)), m, STYLES.get(name, "-"), color=_colour(name), lw=1.6, label=tr(name))
     bx.set_xlim(0, show_iterations)
     bx.set_ylim(0, 0.5)
-    bx.set_xlabel("iteration")
-    bx.set_ylabel("smallest limit margin (0 to 0.5)")
-    bx.set_title("the secondary objective", fontsize=10)
+    bx.set_xlabel(tr("iteration"))
+    bx.set_ylabel(tr("smallest limit margin (0 to 0.5)"))
+    bx.set_title(tr("the secondary objective"), fontsize=10)
     bx.grid(True, lw=0.3)
     bx.legend(fontsize=7)
-    return StaticFigure(fig, "distance to the target and limit margin against iteration", colors=128)
+    return StaticFigure(fig, tr("distance to the target and limit margin against iteration"), colors=128)
 
 
 def _ecdf(ax, values, name: str) -> None:
     v = np.sort(np.asarray(values, float))
     ax.step(v, np.arange(1, v.size + 1) / v.size, where="post", color=_colour(name), ls=STYLES.get(name, "-"),
-            lw=1.6, label=name)
+            lw=1.6, label=tr(name))
 
 
 def distance_distribution_figure(distances: Mapping[str, Sequence[float]], *, chapter_value: float | None = None,
@@ -96,17 +102,18 @@ def distance_distribution_figure(distances: Mapping[str, Sequence[float]], *, ch
         n = len(d)
     ax.set_xscale("log")
     ax.axvline(tol, color="0.6", lw=0.8)
-    ax.text(tol * 1.1, 0.03, "tol", fontsize=7, color="0.4")
+    ax.text(tol * 1.1, 0.03, tr("tol"), fontsize=7, color="0.4")
     if chapter_value is not None:
         ax.axvline(chapter_value, color="k", lw=1.0, ls="--")
-        ax.text(chapter_value * 1.08, 0.5, f"chapter: {chapter_value * 100:.1f} cm", fontsize=7, rotation=90, va="center")
-    ax.set_xlabel("distance from the target when the solver stops [m]")
-    ax.set_ylabel("fraction of targets")
+        ax.text(chapter_value * 1.08, 0.5, tr("chapter: {value:.1f} cm", value=chapter_value * 100), fontsize=7,
+                rotation=90, va="center")
+    ax.set_xlabel(tr("distance from the target when the solver stops [m]"))
+    ax.set_ylabel(tr("fraction of targets"))
     ax.set_ylim(0, 1.02)
-    ax.set_title(f"{n} reachable targets", fontsize=10)
+    ax.set_title(tr("{n} reachable targets", n=n), fontsize=10)
     ax.grid(True, which="major", lw=0.3)
     ax.legend(fontsize=7, loc="center left")
-    return StaticFigure(fig, f"final distance to the target over {n} targets", colors=128)
+    return StaticFigure(fig, tr("final distance to the target over {n} targets", n=n), colors=128)
 
 
 def margin_figure(margins: Mapping[str, Sequence[float]]) -> StaticFigure:
@@ -117,12 +124,12 @@ def margin_figure(margins: Mapping[str, Sequence[float]]) -> StaticFigure:
         _ecdf(ax, m, name)
     ax.set_xlim(0, 0.5)
     ax.set_ylim(0, 1.02)
-    ax.set_xlabel("smallest limit margin of the answer (0 = at a limit, 0.5 = centred)")
-    ax.set_ylabel("fraction of targets")
-    ax.set_title("further right = further from the limits", fontsize=10)
+    ax.set_xlabel(tr("smallest limit margin of the answer (0 = at a limit, 0.5 = centred)"))
+    ax.set_ylabel(tr("fraction of targets"))
+    ax.set_title(tr("further right = further from the limits"), fontsize=10)
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=7, loc="upper left")
-    return StaticFigure(fig, "limit margins of the answers", colors=128)
+    return StaticFigure(fig, tr("limit margins of the answers"), colors=128)
 
 
 def planar_configurations_figure(motion: SelfMotion, targets: Sequence, answers: Sequence[Mapping[str, np.ndarray]],
@@ -141,28 +148,35 @@ def planar_configurations_figure(motion: SelfMotion, targets: Sequence, answers:
         t_xz = target[[0, 2]] if target.size == 3 else target
         if q0 is not None:
             p = motion.chain_points(q0)
-            handles["start"] = ax.plot(p[:, 0], p[:, 1], "-", color="0.85", lw=5, solid_capstyle="round", zorder=0)[0]
+            handles[N_("start")] = ax.plot(p[:, 0], p[:, 1], "-", color="0.85", lw=5, solid_capstyle="round", zorder=0)[0]
         lines = []
         for name, q in by_variant.items():
             p = motion.chain_points(q)
             m = limit_margins(q, motion.lower, motion.upper)
             handles[name] = ax.plot(p[:, 0], p[:, 1], STYLES.get(name, "-"), marker="o", ms=3.5, color=_colour(name),
                                     lw=2)[0]
-            lines.append((name, f"{m.min():.2f} ({motion.joints[int(np.argmin(m))].name})"))
+            lines.append((tr(name), f"{m.min():.2f} ({motion.joints[int(np.argmin(m))].name})"))
         ax.plot(*t_xz, "*", ms=14, color="gold", mec="k", zorder=5)
         ax.plot(0, 0, "ks", ms=5)
-        width = max(len(n) for n, _ in lines)
-        ax.text(0.0, -0.21, "smallest limit margin\n" + "\n".join(f"{n:<{width}}  {v}" for n, v in lines),
-                transform=ax.transAxes, fontsize=7, va="top", ha="left", family="monospace")
+        width = max(text_width(n) for n, _ in lines)
+        ax.text(0.0, -0.21, tr("smallest limit margin") + "\n" + "\n".join(pad(n, width) + f"  {v}" for n, v in lines),
+                transform=ax.transAxes, fontsize=7, va="top", ha="left", family=_monospace())
         ax.set_aspect("equal")
         ax.set_xlim(-0.95, 0.95)
         ax.set_ylim(-0.95, 1.0)
         ax.set_xlabel("x [m]")
         ax.set_ylabel("z [m]")
         ax.grid(True, lw=0.3)
-        ax.set_title(f"target ({t_xz[0]:.2f}, {t_xz[1]:.2f}) m", fontsize=9)
-    fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=len(handles), fontsize=7)
-    return StaticFigure(fig, f"planar 3-link answers for {k} targets", colors=128)
+        ax.set_title(tr("target ({x:.2f}, {z:.2f}) m", x=t_xz[0], z=t_xz[1]), fontsize=9)
+    fig.legend(list(handles.values()), [tr(name) for name in handles], loc="outside lower center", ncol=len(handles),
+               fontsize=7)
+    return StaticFigure(fig, tr("planar 3-link answers for {k} targets", k=k), colors=128)
+
+
+def _monospace() -> list[str]:
+    """A monospace font, then the font with Chinese glyphs that set_language("zh") chose (if any)."""
+    return ["monospace", cjk_font()] if cjk_font() else ["monospace"]
+
 
 
 # --- the live demo: self-motion -----------------------------------------------------------------
@@ -182,9 +196,9 @@ class SelfMotionPlot:
         traces = np.array([motion.chain_points(q) for q in corrected.Q])  # (K, n + 1, 2)
         names = [j.name for j in motion.joints]
         for k, colour in zip(range(1, traces.shape[1] - 1), ("tab:orange", "tab:blue", "tab:purple")):
-            ax.plot(traces[:, k, 0], traces[:, k, 1], "-", color=colour, lw=1.2, alpha=0.8, label=f"{names[k]} path")
+            ax.plot(traces[:, k, 0], traces[:, k, 1], "-", color=colour, lw=1.2, alpha=0.8, label=tr("{joint} path", joint=names[k]))
         start = motion.chain_points(corrected.at(0.0))
-        ax.plot(start[:, 0], start[:, 1], "-", color="0.82", lw=5, solid_capstyle="round", zorder=0, label="start (s = 0)")
+        ax.plot(start[:, 0], start[:, 1], "-", color="0.82", lw=5, solid_capstyle="round", zorder=0, label=tr("start (s = 0)"))
         (self.arm,) = ax.plot([], [], "-o", color="0.2", lw=2.2, ms=4, zorder=3)
         (self.pure_tip,) = ax.plot([], [], "x", color="tab:red", ms=7, mew=2, zorder=4)
         ax.plot(*corrected.p_hold, "*", ms=13, color="gold", mec="k", zorder=5)
@@ -198,19 +212,19 @@ class SelfMotionPlot:
         ax.set_ylabel("z [m]")
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=6, loc="lower left")
-        ax.set_title("tip held at the star", fontsize=9)
+        ax.set_title(tr("tip held at the star"), fontsize=9)
         bx.semilogy(corrected.s, np.maximum(corrected.drift, 1e-12), "-", color="tab:green", lw=1.5,
-                    label="N z step + correction")
-        bx.semilogy(pure.s, np.maximum(pure.drift, 1e-12), "-", color="tab:red", lw=1.5, label="N z step only")
+                    label=tr("N z step + correction"))
+        bx.semilogy(pure.s, np.maximum(pure.drift, 1e-12), "-", color="tab:red", lw=1.5, label=tr("N z step only"))
         (self.dot_c,) = bx.plot([], [], "o", color="tab:green", ms=5)
         (self.dot_p,) = bx.plot([], [], "o", color="tab:red", ms=5)
         self.cursor = bx.axvline(0.0, color="0.3", lw=0.8)
         bx.set_ylim(1e-12, 0.1)
-        bx.set_xlabel("s: joint travel along the null space [rad]")
-        bx.set_ylabel("tip drift [m]")
+        bx.set_xlabel(tr("s: joint travel along the null space [rad]"))
+        bx.set_ylabel(tr("tip drift [m]"))
         bx.grid(True, which="major", lw=0.3)
         bx.legend(fontsize=7, loc="center left")
-        bx.set_title(f"step h = {corrected.h:g} rad", fontsize=9)
+        bx.set_title(tr("step h = {h:g} rad", h=corrected.h), fontsize=9)
         self.view.set_moving(self.arm, self.pure_tip, self.dot_c, self.dot_p, self.cursor)
 
     def draw(self, q: np.ndarray, s: float, drift_c: float, q_pure: np.ndarray | None, drift_p: float | None) -> None:
@@ -250,7 +264,7 @@ def self_motion_explorer(keyframe: str = "folded", direction=SELF_MOTION_DIRECTI
                       overlays=[lambda scene: add_sphere(scene, p_hold_world, 0.035, HOLD_RGBA)])
     plot = SelfMotionPlot(motion, corrected, pure)
     readout = widgets.HTML()
-    slider = value_slider("s [rad]", 0.0, float(corrected.s[0]), float(corrected.s[-1]), h, ".2f",
+    slider = value_slider(tr("s [rad]"), 0.0, float(corrected.s[0]), float(corrected.s[-1]), h, ".2f",
                           width="460px", label_width="60px")
 
     def show(change=None) -> None:
@@ -265,17 +279,19 @@ def self_motion_explorer(keyframe: str = "folded", direction=SELF_MOTION_DIRECTI
         m = limit_margins(q, motion.lower, motion.upper)
         k = int(np.argmin(m))
         pure_text = (f"{pure.drift[j] * 1000:.2f} mm" if inside
-                     else f"&mdash; (that path ended at s = {pure.s[0] if s < 0 else pure.s[-1]:.2f}: {pure.stops[0 if s < 0 else 1]})")
+                     else "&mdash; " + tr("(that path ended at s = {s:.2f}: {why})", s=pure.s[0] if s < 0 else pure.s[-1],
+                                          why=pure.stops[0 if s < 0 else 1]))
         readout.value = (
             f"s = {corrected.s[i]:+.2f} rad &middot; q = ({', '.join(f'{math.degrees(v):.1f}' for v in q)}) deg<br>"
-            f"tip drift: <b>{corrected.drift[i]:.1e} m</b> with the correction, "
-            f"<span style='color:#c00'>{pure_text}</span> with N z steps alone<br>"
-            f"smallest limit margin {m[k]:.2f} ({motion.joints[k].name})")
+            + tr("tip drift: <b>{drift:.1e} m</b> with the correction, <span style='color:#c00'>{pure}</span> with N z "
+                 "steps alone", drift=corrected.drift[i], pure=pure_text) + "<br>"
+            + tr("smallest limit margin {margin:.2f} ({joint})", margin=m[k], joint=motion.joints[k].name))
 
     slider.observe(show, names="value")
     show()
-    ends = (f"<div style='font-size:85%'>path ends: s = {corrected.s[0]:.2f} rad ({corrected.stops[0]}), "
-            f"s = {corrected.s[-1]:.2f} rad ({corrected.stops[1]})</div>")
+    ends = ("<div style='font-size:85%'>" + tr("path ends: s = {s0:.2f} rad ({stop0}), s = {s1:.2f} rad ({stop1})",
+                                                s0=corrected.s[0], stop0=corrected.stops[0], s1=corrected.s[-1],
+                                                stop1=corrected.stops[1]) + "</div>")
     box = widgets.VBox([widgets.HBox([view.image, plot.view.image]), slider, readout, widgets.HTML(ends)])
     demo = Demo(box, images=[view.image, plot.view.image], controls={"s": slider}, caption=readout)
     demo.view, demo.plot = view, plot  # for tests and benchmarks

@@ -22,6 +22,7 @@ from armbook.arm import ArmState
 from armbook.errors import InputValueError
 from armbook.interactive import Demo
 from armbook.joints import scalar_joints
+from armbook.language import N_, tr
 from armbook.models import body_id, joint_id, load, site_id
 from armbook.planar import planar_chain_points
 from armbook.plots import FigureView
@@ -84,15 +85,16 @@ class SweepCurves:
         ax.grid(True, which="major", lw=0.3)
         ax.xaxis.set_minor_locator(NullLocator())  # minor log ticks cost a third of each redraw
         ax.yaxis.set_minor_locator(NullLocator())
-        ax.plot(self.sigma, self.pinv, "-", color=PINV_COLOUR, lw=2.5, alpha=0.6, label="pinv, measured")
+        ax.plot(self.sigma, self.pinv, "-", color=PINV_COLOUR, lw=2.5, alpha=0.6, label=tr("pinv, measured"))
         ax.plot(self.sigma, pinv_gain(self.sigma, self.dx_lost), "--", color="darkred", lw=1, label="|Δx|/σ")
-        (self.dls_line,) = ax.plot([], [], "-", color=DLS_COLOUR, lw=2.5, alpha=0.6, label="DLS, measured")
+        (self.dls_line,) = ax.plot([], [], "-", color=DLS_COLOUR, lw=2.5, alpha=0.6, label=tr("DLS, measured"))
         (self.dls_analytic,) = ax.plot([], [], "--", color="navy", lw=1, label="σ|Δx|/(σ²+λ²)")
         self.lam_line = ax.axvline(lam, color="0.4", ls=":", lw=1)
-        (self.peak,) = ax.plot([], [], "*", color="navy", ms=11, label="DLS max |Δx|/(2λ)")
+        (self.peak,) = ax.plot([], [], "*", color="navy", ms=11, label=tr("DLS max |Δx|/(2λ)"))
         (self.now_pinv,) = ax.plot([], [], "o", color=PINV_COLOUR, mec="k", ms=7)
         (self.now_dls,) = ax.plot([], [], "o", color=DLS_COLOUR, mec="k", ms=7)
-        self.title = ax.set_title(f"3-link arm, Δx = {100 * np.linalg.norm(self.dx):g} cm along Z, λ = {lam:.3f} m/rad",
+        self.title = ax.set_title(tr("3-link arm, Δx = {dx_cm:g} cm along Z, λ = {lam:.3f} m/rad",
+                                     dx_cm=100 * np.linalg.norm(self.dx), lam=lam),
                                   fontsize=9)  # a title before the layout is frozen, so that it gets room
         ax.legend(loc="upper right", fontsize=6.5, ncol=1)
         self.lam = None
@@ -163,10 +165,12 @@ def sweep_explorer(eps: float = 0.01, lam: float = SWEEP_LAMBDA, n_grid: int = 2
         reached = float(curves.dx @ (J @ dq_d)) / float(curves.dx @ curves.dx)
         view.update()
         curves.mark(sigma, n_p, n_d, e)
-        readout.value = (
-            f"σ_min = {sigma:.3g} m/rad &nbsp; ‖Δq‖ pinv = <b style='color:{PINV_COLOUR}'>{n_p:.3g} rad</b> "
-            f"({math.degrees(n_p):.0f}°) &nbsp; ‖Δq‖ DLS = <b style='color:{DLS_COLOUR}'>{n_d:.3g} rad</b> "
-            f"({math.degrees(n_d):.2g}°); DLS moves the tip {100 * reached:.3g} % of the 1 cm asked for")
+        readout.value = tr(
+            "σ_min = {sigma:.3g} m/rad &nbsp; ‖Δq‖ pinv = <b style='color:{pinv_colour}'>{n_p:.3g} rad</b> "
+            "({p_deg:.0f}°) &nbsp; ‖Δq‖ DLS = <b style='color:{dls_colour}'>{n_d:.3g} rad</b> "
+            "({d_deg:.2g}°); DLS moves the tip {percent:.3g} % of the 1 cm asked for",
+            sigma=sigma, pinv_colour=PINV_COLOUR, n_p=n_p, p_deg=math.degrees(n_p), dls_colour=DLS_COLOUR, n_d=n_d,
+            d_deg=math.degrees(n_d), percent=100 * reached)
 
     eps_slider.observe(update, names="value")
     lam_slider.observe(update, names="value")
@@ -217,7 +221,7 @@ class SigmaPlot:
         ax.set_yscale("log")
         ax.yaxis.set_minor_locator(NullLocator())
         ax.set_xlabel(xlabel, fontsize=8)
-        ax.set_ylabel("σ_i [m/rad or rad/rad]")
+        ax.set_ylabel(tr("σ_i [m/rad or rad/rad]"))
         ax.set_xlim(offsets_deg[0], offsets_deg[-1])
         ax.set_ylim(1e-4, 4.0)
         ax.grid(True, lw=0.3)
@@ -234,6 +238,10 @@ class SigmaPlot:
         self.title.set_text(title)
         self.view.refresh()
 
+
+#: The plot's title for each kind of singularity ({sigma}: "σ_min = ..." or "σ_min < 1e-12").
+KIND_TITLES = {"boundary": N_("boundary singularity: {sigma}"), "wrist": N_("wrist singularity: {sigma}"),
+               "shoulder": N_("shoulder singularity: {sigma}")}
 
 #: A free camera from the front-left, a little below the shoulder: the whole arm and its tool.
 ARM6_CAMERA = FreeCamera(lookat=(-0.2, 0.0, 0.48), distance=1.5, azimuth=75.0, elevation=-8.0)
@@ -265,7 +273,7 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
     for off in offsets:
         arm.update(q_at(off))
         sigma_curve.append(singular_values(np.vstack(arm.site_jacobian())))
-    label = f"{name.upper()} offset from the singular pose [deg]"
+    label = tr("{joint} offset from the singular pose [deg]", joint=name.upper())
     plot = SigmaPlot(offsets, np.array(sigma_curve), label)
     tcp = site_id(model, "end_effector")
     j1, j4, j6 = (joint_id(model, n) for n in ("j1", "j4", "j6"))
@@ -292,7 +300,7 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
 
     view = MujocoView(model, data, camera=camera, overlays=[overlay])
     slider = widgets.FloatSlider(value=ARM6_SLIDER_RANGE_DEG / 2, min=-ARM6_SLIDER_RANGE_DEG, max=ARM6_SLIDER_RANGE_DEG,
-                                 step=0.5, readout_format=".1f", description=f"Δ{name} [deg]", continuous_update=True,
+                                 step=0.5, readout_format=".1f", description=tr("Δ{joint} [deg]", joint=name), continuous_update=True,
                                  style={"description_width": "80px"}, layout=widgets.Layout(width="400px"))
     readout = widgets.HTML()
 
@@ -305,14 +313,17 @@ def arm6_singularity_explorer(kind: str, n_curve: int = 161, camera: str | FreeC
             u, v = -u, -v
         state["u"] = u
         view.update()
-        plot.mark(slider.value, sigma, f"{kind} singularity: {_sigma_text('σ_min', s_min, '.2g')}")
+        plot.mark(slider.value, sigma, tr(KIND_TITLES[kind], sigma=_sigma_text("σ_min", s_min, ".2g")))
         joints_text = ", ".join(f"{n} {_signed(x)}" for n, x in zip(arm.names, v))
-        readout.value = (
-            f"{pose.why}.<br>{_sigma_text('σ_min', s_min, '.3g')}, {_sigma_text('σ_min/σ_max', s_min / sigma[0], '.2g')}"
-            f"{' (singular)' if s_min < SIGMA_NOISE else ''}; "
-            f"lost direction u_min: v = ({', '.join(_signed(x) for x in u[:3])}) <span style='color:#d00'>(red)</span>, "
-            f"ω = ({', '.join(_signed(x) for x in u[3:])}) <span style='color:#25f'>(blue)</span>;<br>"
-            f"joint motion that (nearly) does nothing v_min: {joints_text}")
+        readout.value = tr(
+            "{why}.<br>{sigma_min}, {ratio}{singular}; "
+            "lost direction u_min: v = ({v}) <span style='color:#d00'>(red)</span>, "
+            "ω = ({w}) <span style='color:#25f'>(blue)</span>;<br>"
+            "joint motion that (nearly) does nothing v_min: {joints}",
+            why=tr(pose.why), sigma_min=_sigma_text("σ_min", s_min, ".3g"),
+            ratio=_sigma_text("σ_min/σ_max", s_min / sigma[0], ".2g"),
+            singular=tr(" (singular)") if s_min < SIGMA_NOISE else "",
+            v=", ".join(_signed(x) for x in u[:3]), w=", ".join(_signed(x) for x in u[3:]), joints=joints_text)
 
     slider.observe(update, names="value")
     update()

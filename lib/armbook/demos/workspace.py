@@ -9,6 +9,7 @@ import numpy as np
 from matplotlib.patches import Circle
 
 from armbook.interactive import Demo
+from armbook.language import tr
 from armbook.models import load, site_id
 from armbook.planar import ik_2link, planar_chain_points
 from armbook.plots import FigureView, xz_plane_axes
@@ -30,8 +31,8 @@ class AnnulusPlot:
         self.inner = ax.add_patch(Circle((0, 0), 0, color="white", lw=0))
         self.outer_edge = ax.add_patch(Circle((0, 0), 1, fill=False, color="tab:blue", lw=1))
         self.inner_edge = ax.add_patch(Circle((0, 0), 0, fill=False, color="tab:blue", lw=1, ls="--"))
-        (self.arm_a,) = ax.plot([], [], "-o", color="0.25", lw=2.5, ms=4, label="elbow A")
-        (self.arm_b,) = ax.plot([], [], "--o", color="0.55", lw=2, ms=4, label="elbow B")
+        (self.arm_a,) = ax.plot([], [], "-o", color="0.25", lw=2.5, ms=4, label=tr("elbow A"))
+        (self.arm_b,) = ax.plot([], [], "--o", color="0.55", lw=2, ms=4, label=tr("elbow B"))
         (self.point,) = ax.plot([], [], "*", ms=14, mec="k")
         ax.plot([0], [0], "ks", ms=6)
         self.title = ax.set_title("")
@@ -52,11 +53,15 @@ class AnnulusPlot:
         for line, q in zip((self.arm_a, self.arm_b), list(result.solutions.values()) or [None, None]):
             pts = planar_chain_points(q, [L1, L2]) if q is not None else np.empty((0, 2))
             line.set_data(pts[:, 0], pts[:, 1])
-        verdict = "reachable" if report.reachable else "unreachable"
-        self.title.set_text(f"({p[0]:.2f}, {p[1]:.2f}) {verdict}")
+        if report.reachable:
+            self.title.set_text(tr("({x:.2f}, {z:.2f}) reachable", x=p[0], z=p[1]))
+        else:
+            self.title.set_text(tr("({x:.2f}, {z:.2f}) unreachable", x=p[0], z=p[1]))
         self.title.set_color(REACHABLE if report.reachable else UNREACHABLE)
         self.view.refresh(static=(L1, L2))
-        return f"{verdict}: {report.reason}"
+        if report.reachable:
+            return tr("reachable: {reason}", reason=report.reason)
+        return tr("unreachable: {reason}", reason=report.reason)
 
 
 def annulus_explorer(L1: float = 0.3, L2: float = 0.25, point=(0.4, 0.2)) -> Demo:
@@ -106,7 +111,8 @@ class TipTrace:
             pts = np.array(self.points)
             self.scatter.set_offsets(pts)
             self.current.set_data([pts[-1, 0]], [pts[-1, 1]])
-            self.title.set_text(f"tip trace: {len(self.points)} point{'' if len(self.points) == 1 else 's'}")
+            n = len(self.points)
+            self.title.set_text(tr("tip trace: {n} point", n=n) if n == 1 else tr("tip trace: {n} points", n=n))
             self.view.refresh()
 
     def clear(self) -> None:
@@ -132,12 +138,13 @@ def mujoco_tip_trace(model_name: str = "planar_2link", n_explore: int = 400) -> 
     def record(q) -> None:
         p_world = data.site_xpos[tip]
         trace.add((p_world[0], p_world[2]))
-        readout.value = (f"q = ({math.degrees(q[0]):.1f}°, {math.degrees(q[1]):.1f}°) &rarr; "
-                         f"tip (x, z) = ({p_world[0]:.3f}, {p_world[2]:.3f}) m, r = {math.hypot(p_world[0], p_world[2]):.3f} m")
+        readout.value = tr("q = ({q1:.1f}°, {q2:.1f}°) &rarr; tip (x, z) = ({x:.3f}, {z:.3f}) m, r = {r:.3f} m",
+                           q1=math.degrees(q[0]), q2=math.degrees(q[1]), x=p_world[0], z=p_world[2],
+                           r=math.hypot(p_world[0], p_world[2]))
 
     panel = JointSliders(model, data, view=view, on_change=[record])
     path = raster_2link(n_explore, panel.arm.lower, panel.arm.upper)
-    explore = widgets.IntSlider(value=0, min=0, max=n_explore - 1, description="explore step",
+    explore = widgets.IntSlider(value=0, min=0, max=n_explore - 1, description=tr("explore step"),
                                 continuous_update=True, layout=widgets.Layout(width="420px"),
                                 style={"description_width": "110px"})
 
@@ -152,7 +159,7 @@ def mujoco_tip_trace(model_name: str = "planar_2link", n_explore: int = 400) -> 
         panel.set(path[new])
 
     explore.observe(walk, names="value")
-    clear = widgets.Button(description="clear trace")
+    clear = widgets.Button(description=tr("clear trace"))
     clear.on_click(lambda _: trace.clear())
     panel.set(panel.q)  # draw the first frame and the first trace point
     box = widgets.VBox([widgets.HBox([view.image, trace.view.image]), panel.widget, explore, clear, readout])

@@ -20,6 +20,7 @@ from matplotlib.patches import Circle, Patch
 from armbook.arm import ArmState
 from armbook.errors import InputValueError
 from armbook.interactive import Demo
+from armbook.language import N_, tr
 from armbook.plots import FigureView, StaticFigure
 from armbook.sliders import value_slider
 from armbook.studies.ch05_workspace_6axis import LOST, DirectionReach, compare_map
@@ -37,8 +38,9 @@ DENSITY_NORM = dict(vmin=0.02, vmax=50.0)
 
 #: Colours and legend labels of the compare map's categories (NEITHER, BOTH, LOST, UNSURE, ONLY_LIMITED).
 COMPARE_COLOURS = ["white", "0.80", "tab:red", "#f6c89f", "tab:blue"]
-COMPARE_LABELS = ["reached by neither", "reached with and without limits", "only without limits (lost to the limits)",
-                  "only without limits, too few samples to tell", "only with limits (sampling noise)"]
+COMPARE_LABELS = [N_("reached by neither"), N_("reached with and without limits"),
+                  N_("only without limits (lost to the limits)"), N_("only without limits, too few samples to tell"),
+                  N_("only with limits (sampling noise)")]
 
 
 def _frame_axes(ax, plane, centre, radius, normal_value) -> None:
@@ -78,16 +80,19 @@ def slice_pair_figure(p_limited: np.ndarray, p_unlimited: np.ndarray, plane, val
     fig = Figure(figsize=(8.6, 4.0 if plane == ("x", "z") else 3.9), dpi=dpi, layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
     norm = LogNorm(**DENSITY_NORM)
-    clouds = [("with joint limits", p_limited), ("without joint limits", p_unlimited)]
-    for ax, (label, p) in zip(axes, clouds):
+    where = _slice_title(plane, value, half_width)
+    clouds = [(tr("with joint limits: {slice}", slice=where), p_limited),
+              (tr("without joint limits: {slice}", slice=where), p_unlimited)]
+    for ax, (title, p) in zip(axes, clouds):
         grid = slab_grid(p, plane, value, half_width, BINS, WINDOWS[tuple(plane)])
         rho = np.ma.masked_equal(probability_density(grid, len(p), half_width), 0.0)
         image = ax.imshow(rho.T, origin="lower", extent=grid.extent, norm=norm, cmap="viridis", interpolation="nearest")
         _frame_axes(ax, plane, centre, radius, value)
-        ax.set_title(f"{label}: {_slice_title(plane, value, half_width)}", fontsize=9)
+        ax.set_title(title, fontsize=9)
     axes[1].set_ylabel("")
-    fig.colorbar(image, ax=axes, shrink=0.85, label="tool position density [1/m³]")
-    return StaticFigure(fig, f"{plane[0]}{plane[1]} slice at {value:+.2f} m, with and without limits")
+    fig.colorbar(image, ax=axes, shrink=0.85, label=tr("tool position density [1/m³]"))
+    return StaticFigure(fig, tr("{plane} slice at {value:+.2f} m, with and without limits",
+                                plane=plane[0] + plane[1], value=value))
 
 
 def difference_figure(p_limited: np.ndarray, p_unlimited: np.ndarray, slices, half_width: float, centre,
@@ -104,27 +109,29 @@ def difference_figure(p_limited: np.ndarray, p_unlimited: np.ndarray, slices, ha
         ax.imshow(compare_map(lim, free, min_count).T, origin="lower", extent=lim.extent, cmap=cmap, norm=norm,
                   interpolation="nearest")
         _frame_axes(ax, plane, centre, radius, value)
-        ax.set_title(f"{plane[0]}{plane[1]} slice, {_slice_title(plane, value, half_width)}", fontsize=9)
-    handles = [Patch(facecolor=c, edgecolor="0.5", label=t) for c, t in zip(COMPARE_COLOURS[1:], COMPARE_LABELS[1:])]
+        ax.set_title(tr("{plane} slice, {slice}", plane=plane[0] + plane[1], slice=_slice_title(plane, value, half_width)),
+                     fontsize=9)
+    handles = [Patch(facecolor=c, edgecolor="0.5", label=tr(t)) for c, t in zip(COMPARE_COLOURS[1:], COMPARE_LABELS[1:])]
     fig.legend(handles=handles, loc="outside lower center", ncol=2, fontsize=8, frameon=False)
-    return StaticFigure(fig, "cells reached only without joint limits")
+    return StaticFigure(fig, tr("cells reached only without joint limits"))
 
 
 def direction_figure(limited: DirectionReach, unlimited: DirectionReach, radius: float, dpi: int = 70) -> StaticFigure:
     """How far short of the sphere r = radius the farthest sample falls, per direction (mm), both arms."""
     fig = Figure(figsize=(8.6, 3.3), dpi=dpi, layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
-    for ax, (label, reach) in zip(axes, [("with joint limits", limited), ("without joint limits", unlimited)]):
+    panels = [(tr("with joint limits: reach shortfall"), limited), (tr("without joint limits: reach shortfall"), unlimited)]
+    for ax, (title, reach) in zip(axes, panels):
         shortfall_mm = 1000 * (radius - reach.r_max)
         extent = (-180, 180, -1, 1)
         image = ax.imshow(shortfall_mm, origin="lower", extent=extent, aspect="auto", cmap="magma_r", vmin=0, vmax=60,
                           interpolation="nearest")
-        ax.set_xlabel("azimuth [deg] (0 = +x, behind the arm)")
-        ax.set_title(f"{label}: reach shortfall", fontsize=9)
+        ax.set_xlabel(tr("azimuth [deg] (0 = +x, behind the arm)"))
+        ax.set_title(title, fontsize=9)
         ax.set_xticks(range(-180, 181, 60))
-    axes[0].set_ylabel("sin(elevation)")
-    fig.colorbar(image, ax=axes, shrink=0.9, extend="max", label="bound minus farthest sample [mm]")
-    return StaticFigure(fig, "reach shortfall by direction")
+    axes[0].set_ylabel(tr("sin(elevation)"))
+    fig.colorbar(image, ax=axes, shrink=0.9, extend="max", label=tr("bound minus farthest sample [mm]"))
+    return StaticFigure(fig, tr("reach shortfall by direction"))
 
 
 def wrist_figure(p_wrist_limited: np.ndarray, p_wrist_unlimited: np.ndarray, half_width: float, centre,
@@ -134,18 +141,19 @@ def wrist_figure(p_wrist_limited: np.ndarray, p_wrist_unlimited: np.ndarray, hal
     axes = fig.subplots(1, 2, sharey=True)
     norm = LogNorm(**DENSITY_NORM)
     plane = ("x", "z")
-    for ax, (label, p) in zip(axes, [("wrist centre, with limits", p_wrist_limited),
-                                     ("wrist centre, without limits", p_wrist_unlimited)]):
+    panels = [(tr("wrist centre, with limits: y = 0 ± {half_width:.2f} m", half_width=half_width), p_wrist_limited),
+              (tr("wrist centre, without limits: y = 0 ± {half_width:.2f} m", half_width=half_width), p_wrist_unlimited)]
+    for ax, (title, p) in zip(axes, panels):
         grid = slab_grid(p, plane, 0.0, half_width, BINS, WINDOWS[tuple(plane)])
         rho = np.ma.masked_equal(probability_density(grid, len(p), half_width), 0.0)
         image = ax.imshow(rho.T, origin="lower", extent=grid.extent, norm=norm, cmap="viridis", interpolation="nearest")
         _frame_axes(ax, plane, centre, max(radii.values()), 0.0)
         for r in radii.values():
             ax.add_patch(Circle((centre[0], centre[2]), r, fill=False, ls=":", lw=0.9, color="tab:red"))
-        ax.set_title(f"{label}: y = 0 ± {half_width:.2f} m", fontsize=9)
+        ax.set_title(title, fontsize=9)
     axes[1].set_ylabel("")
-    fig.colorbar(image, ax=axes, shrink=0.85, label="wrist centre density [1/m³]")
-    return StaticFigure(fig, "wrist centre slice")
+    fig.colorbar(image, ax=axes, shrink=0.85, label=tr("wrist centre density [1/m³]"))
+    return StaticFigure(fig, tr("wrist centre slice"))
 
 
 # --- the live demo ------------------------------------------------------------------------------
@@ -213,6 +221,10 @@ class SliceExplorer:
     """
 
     MODES = ("with limits", "no limits", "compare")
+    #: How each mode is shown: the toggle's label, and the plot's title over the slice.
+    MODE_LABELS = {"with limits": N_("with limits"), "no limits": N_("no limits"), "compare": N_("compare")}
+    MODE_TITLES = {"with limits": N_("with limits: {slice}"), "no limits": N_("no limits: {slice}"),
+                   "compare": N_("compare: {slice}")}
 
     def __init__(self, p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np.ndarray, centre,
                  radius: float, half_width: float = 0.02, min_count: int = 5) -> None:
@@ -274,15 +286,21 @@ class SliceExplorer:
             self.image.set_cmap(self.compare_cmap)
             self.image.set_norm(self.compare_norm)
             lost = int((categories == LOST).sum())
-            summary = (f"{int(free.counts.sum()):,} samples without limits, {int(lim.counts.sum()):,} with; "
-                       f"{lost} cells (2 cm) lost to the limits (red: >= {self.min_count} samples without limits, none with)")
+            summary = tr("{n_free:,} samples without limits, {n_limited:,} with; {lost} cells (2 cm) lost to the limits "
+                         "(red: >= {min_count} samples without limits, none with)", n_free=int(free.counts.sum()),
+                         n_limited=int(lim.counts.sum()), lost=lost, min_count=self.min_count)
         else:
             grid = lim if mode == "with limits" else self._grid("no limits", plane, value)[0]
             n_total = self.n_points[mode]
             self.image.set_data(np.ma.masked_equal(probability_density(grid, n_total, self.half_width), 0.0).T)
             self.image.set_cmap("viridis")
             self.image.set_norm(self.density_norm)
-            summary = f"{int(grid.counts.sum()):,} of {n_total:,} samples {mode} lie in this slice"
+            if mode == "with limits":
+                summary = tr("{n:,} of {n_total:,} samples with limits lie in this slice", n=int(grid.counts.sum()),
+                             n_total=n_total)
+            else:
+                summary = tr("{n:,} of {n_total:,} samples no limits lie in this slice", n=int(grid.counts.sum()),
+                             n_total=n_total)
         self.image.set_extent(lim.extent)
         (a_lo, a_hi), (b_lo, b_hi) = WINDOWS[plane]
         ax.set_xlim(a_lo, a_hi)
@@ -295,7 +313,7 @@ class SliceExplorer:
         self.circle.set_center((self.centre[a], self.centre[b]))
         self.circle.set_radius(cut)
         self.shoulder.set_data([self.centre[a]], [self.centre[b]])
-        self.title.set_text(f"{mode}: {_slice_title(plane, value, self.half_width)}")
+        self.title.set_text(tr(self.MODE_TITLES[mode], slice=_slice_title(plane, value, self.half_width)))
         self.floor.set_visible(plane == ("x", "z"))
 
         # The in-limit pose reaching farthest from the shoulder inside this slice.
@@ -306,12 +324,12 @@ class SliceExplorer:
             self.star.set_data([p_tool[a]], [p_tool[b]])
             self.state["target"] = p_tool
             self.pose = self.q_limited[index[k]]
-            reach = (f"; the real arm reaches farthest here at r = {np.linalg.norm(p_tool - self.centre):.4f} m "
-                     f"(bound {self.radius:.4f} m), q = {np.degrees(self.pose).round(0)} deg")
+            reach = tr("; the real arm reaches farthest here at r = {r:.4f} m (bound {bound:.4f} m), q = {q} deg",
+                       r=np.linalg.norm(p_tool - self.centre), bound=self.radius, q=np.degrees(self.pose).round(0))
         else:
             self.star.set_data([], [])
             self.pose = None
-            reach = "; the real arm does not reach this slice"
+            reach = tr("; the real arm does not reach this slice")
         self.view.refresh(static=plane)  # the axes, ticks and labels change with the plane only
         return summary + reach
 
@@ -334,11 +352,11 @@ def slice_explorer(p_limited: np.ndarray, q_limited: np.ndarray, p_unlimited: np
     view = MujocoView(model, data, camera="side", overlays=[_slab_overlay(explorer.state)])
 
     controls = {
-        "slice": value_slider("slice at [m]", 0.0, -0.70, 1.00, 0.01, ".2f", width="420px", label_width="90px"),
-        "plane": widgets.ToggleButtons(options=[("XZ slice (moves in y)", "xz"), ("XY slice (moves in z)", "xy")],
-                                       value="xz", description="plane", style={"description_width": "90px"}),
-        "arm": widgets.ToggleButtons(options=list(SliceExplorer.MODES), value=mode, description="arm",
-                                     style={"description_width": "90px"}),
+        "slice": value_slider(tr("slice at [m]"), 0.0, -0.70, 1.00, 0.01, ".2f", width="420px", label_width="90px"),
+        "plane": widgets.ToggleButtons(options=[(tr("XZ slice (moves in y)"), "xz"), (tr("XY slice (moves in z)"), "xy")],
+                                       value="xz", description=tr("plane"), style={"description_width": "90px"}),
+        "arm": widgets.ToggleButtons(options=[(tr(SliceExplorer.MODE_LABELS[m]), m) for m in SliceExplorer.MODES],
+                                     value=mode, description=tr("arm"), style={"description_width": "90px"}),
     }
     readout = widgets.HTML()
 

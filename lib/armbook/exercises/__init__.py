@@ -20,6 +20,7 @@ import numpy as np
 
 from armbook._checks import callable_, positive_number, whole_number
 from armbook.errors import InputValueError
+from armbook.language import tr
 
 
 @dataclass
@@ -30,7 +31,7 @@ class Feedback:
     all_correct: bool
 
     def __str__(self) -> str:
-        head = "All correct." if self.all_correct else "Not quite; see the lines marked WRONG."
+        head = tr("All correct.") if self.all_correct else tr("Not quite; see the lines marked WRONG.")
         return "\n".join([head, *self.lines])
 
     def _repr_pretty_(self, printer, cycle) -> None:
@@ -38,6 +39,15 @@ class Feedback:
 
     def __bool__(self) -> bool:
         return self.all_correct
+
+
+def mark(right: bool, text: str) -> str:
+    """One line of feedback: ``"  right: text"`` or ``"  WRONG: text"``, the marker in the reader's language.
+
+    A checker decides with booleans and only then writes words: never test a line's text
+    (it is Chinese in the Chinese edition).
+    """
+    return "  " + (tr("right: {text}", text=text) if right else tr("WRONG: {text}", text=text))
 
 
 def _as_array(value) -> np.ndarray | None:
@@ -73,37 +83,48 @@ def compare_with(mine: Callable, reference: Callable, cases: Sequence[tuple], wh
         try:
             got = mine(*args)
         except Exception as error:  # noqa: BLE001 (the reader's code: any error is reported, not raised)
-            bad.append(f"  WRONG: for {describe(args)} your function raised {type(error).__name__}: {error}")
+            bad.append(mark(False, tr("for {case} your function raised {error_type}: {error}", case=describe(args),
+                                      error_type=type(error).__name__, error=error)))
             continue
         got_array = _as_array(got)
         if got_array is None:
-            bad.append(f"  WRONG: for {describe(args)} your function returned {type(got).__name__} {got!r:.60}, "
-                       f"not numbers")
+            bad.append(mark(False, tr("for {case} your function returned {kind} {value}, not numbers",
+                                      case=describe(args), kind=type(got).__name__, value=f"{got!r:.60}")))
             continue
         if got_array.shape != expected.shape:
-            bad.append(f"  WRONG: for {describe(args)} your result has shape {got_array.shape}; "
-                       f"{what} has shape {expected.shape}")
+            bad.append(mark(False, tr("for {case} your result has shape {shape}; {what} has shape {expected}",
+                                      case=describe(args), shape=got_array.shape, what=what,
+                                      expected=expected.shape)))
             continue
         if not np.all(np.isfinite(got_array)):
-            bad.append(f"  WRONG: for {describe(args)} your result holds NaN or inf: {np.array2string(got_array, precision=4)}")
+            bad.append(mark(False, tr("for {case} your result holds NaN or inf: {values}", case=describe(args),
+                                      values=np.array2string(got_array, precision=4))))
             continue
         diff = np.abs(got_array - expected)
         largest = float(diff.max()) if diff.size else 0.0
         worst = max(worst, largest)
         if largest > tol:
             at = np.unravel_index(int(diff.argmax()), diff.shape) if diff.ndim else ()
-            where = f" (largest at index {tuple(int(i) for i in at)})" if at else ""
-            bad.append(f"  WRONG: for {describe(args)} yours differs by {largest:.3g}{where}:\n"
-                       f"    yours:   {np.array2string(got_array, precision=6, suppress_small=True)}\n"
-                       f"    library: {np.array2string(expected, precision=6, suppress_small=True)}")
+            yours = np.array2string(got_array, precision=6, suppress_small=True)
+            library = np.array2string(expected, precision=6, suppress_small=True)
+            if at:
+                text = tr("for {case} yours differs by {largest:.3g} (largest at index {index}):\n"
+                          "    yours:   {yours}\n    library: {library}", case=describe(args), largest=largest,
+                          index=tuple(int(i) for i in at), yours=yours, library=library)
+            else:
+                text = tr("for {case} yours differs by {largest:.3g}:\n"
+                          "    yours:   {yours}\n    library: {library}", case=describe(args), largest=largest,
+                          yours=yours, library=library)
+            bad.append(mark(False, text))
     if not bad:
-        return Feedback([f"  right: {what} agrees with the library on all {len(cases)} cases; "
-                         f"largest difference {worst:.1e} (allowed {tol:g})."], True)
+        return Feedback([mark(True, tr("{what} agrees with the library on all {n} cases; "
+                                       "largest difference {worst:.1e} (allowed {tol:g}).",
+                                       what=what, n=len(cases), worst=worst, tol=tol))], True)
     lines = bad[:shown]
     if len(bad) > shown:
-        lines.append(f"  ... and {len(bad) - shown} more of the {len(cases)} cases differ.")
+        lines.append("  " + tr("... and {more} more of the {n} cases differ.", more=len(bad) - shown, n=len(cases)))
     else:
-        lines.append(f"  {len(bad)} of the {len(cases)} cases differ.")
+        lines.append("  " + tr("{bad} of the {n} cases differ.", bad=len(bad), n=len(cases)))
     return Feedback(lines, False)
 
 

@@ -15,8 +15,9 @@ import numpy as np
 from armbook._checks import finite_vector
 from armbook.anatomy import dof_table, joint_table
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback
+from armbook.exercises import Feedback, mark
 from armbook.joints import names_list
+from armbook.language import N_, tr
 from armbook.models import body_id, load_model, names, site_id
 
 #: Exercise 1.2: a small arm with a ball-joint shoulder, a three-finger gripper and a free parcel.
@@ -70,29 +71,29 @@ EXERCISE_1_1 = {"model": "arm6", "body": "finger_right", "joint": "finger_right"
 # What each miscount does to the widths MuJoCo gives (qpos width, qvel width) per joint kind.
 _COUNT_SLIPS = {
     "nq": {
-        "quat_as_rotation": "a quaternion joint was counted with its velocity width: a ball joint stores its "
+        "quat_as_rotation": N_("a quaternion joint was counted with its velocity width: a ball joint stores its "
                             "orientation as a unit quaternion, 4 numbers in qpos (3 in qvel), and a free joint "
-                            "7 (3 position + 4 quaternion), not 6",
-        "ball_as_hinge": "the ball joint was counted as one number like a hinge; it turns about any axis and "
-                         "stores a quaternion (4 numbers in qpos)",
-        "no_free": "the parcel's free joint is missing: qpos holds every joint of the model, not only the arm's",
-        "no_fingers": "the finger slides are missing: every joint of the model has its entries in qpos and qvel",
+                            "7 (3 position + 4 quaternion), not 6"),
+        "ball_as_hinge": N_("the ball joint was counted as one number like a hinge; it turns about any axis and "
+                         "stores a quaternion (4 numbers in qpos)"),
+        "no_free": N_("the parcel's free joint is missing: qpos holds every joint of the model, not only the arm's"),
+        "no_fingers": N_("the finger slides are missing: every joint of the model has its entries in qpos and qvel"),
     },
     "nv": {
-        "quat_as_rotation": "a quaternion joint was counted with its position width: a ball joint's velocity is an "
-                            "angular velocity, 3 numbers (not the quaternion's 4), and a free joint's 6, not 7",
-        "ball_as_hinge": "the ball joint was counted as one velocity like a hinge; it turns about any axis, so its "
-                         "angular velocity has 3 components",
-        "no_free": "the parcel's free joint is missing: qvel holds every joint of the model, not only the arm's",
-        "no_fingers": "the finger slides are missing: every joint of the model has its entries in qpos and qvel",
+        "quat_as_rotation": N_("a quaternion joint was counted with its position width: a ball joint's velocity is an "
+                            "angular velocity, 3 numbers (not the quaternion's 4), and a free joint's 6, not 7"),
+        "ball_as_hinge": N_("the ball joint was counted as one velocity like a hinge; it turns about any axis, so its "
+                         "angular velocity has 3 components"),
+        "no_free": N_("the parcel's free joint is missing: qvel holds every joint of the model, not only the arm's"),
+        "no_fingers": N_("the finger slides are missing: every joint of the model has its entries in qpos and qvel"),
     },
     "tool_dof": {
-        "with_fingers": "the finger slides were counted: they move the fingers, not the tool site (they are "
-                        "not on the path from the world to the tcp's body)",
-        "with_free": "the parcel's free joint was counted: it moves the parcel, a separate branch of the tree",
-        "ball_as_hinge": "the ball joint was counted as one; it gives 3 independent rotations",
-        "ball_as_quat": "the ball joint was counted as 4 (its qpos width); a unit quaternion has only 3 "
-                        "independent numbers, so it gives 3 degrees of freedom",
+        "with_fingers": N_("the finger slides were counted: they move the fingers, not the tool site (they are "
+                        "not on the path from the world to the tcp's body)"),
+        "with_free": N_("the parcel's free joint was counted: it moves the parcel, a separate branch of the tree"),
+        "ball_as_hinge": N_("the ball joint was counted as one; it gives 3 independent rotations"),
+        "ball_as_quat": N_("the ball joint was counted as 4 (its qpos width); a unit quaternion has only 3 "
+                        "independent numbers, so it gives 3 degrees of freedom"),
     },
 }
 
@@ -160,29 +161,34 @@ def check_exercise_1_2(nq, nv, tool_dof) -> Feedback:
     site, fingers = EXERCISE_1_2["tool_site"], EXERCISE_1_2["fingers"]
     truth = state_counts(model, site, fingers)
     assert truth["nq"] == model.nq and truth["nv"] == model.nv
-    what = {"nq": "nq (qpos entries)", "nv": "nv (qvel entries)", "tool_dof": "the tool's degrees of freedom"}
+    what = {"nq": N_("nq (qpos entries)"), "nv": N_("nv (qvel entries)"),
+            "tool_dof": N_("the tool's degrees of freedom")}
     lines, ok = [], True
     for quantity, value in given.items():
         if value == truth[quantity]:
-            lines.append(f"  right: {what[quantity]} = {value}.")
+            lines.append(mark(True, tr("{what} = {value}.", what=tr(what[quantity]), value=value)))
             continue
         ok = False
-        lines.append(f"  WRONG: you said {what[quantity]} = {value}; it is {truth[quantity]}.")
+        lines.append(mark(False, tr("you said {what} = {value}; it is {truth}.", what=tr(what[quantity]),
+                                    value=value, truth=truth[quantity])))
         reasons = []
         for count in (1, 2):
             for slips in itertools.combinations(_COUNT_SLIPS[quantity], count):
                 if state_counts(model, site, fingers, slips)[quantity] == value:
-                    reasons.append("; and ".join(_COUNT_SLIPS[quantity][s] for s in slips))
+                    texts = [tr(_COUNT_SLIPS[quantity][s]) for s in slips]
+                    reasons.append(texts[0] if len(texts) == 1 else
+                                   tr("{first}; and {second}", first=texts[0], second=texts[1]))
             if reasons:
                 break
         if quantity == "tool_dof" and value == truth["nv"]:
-            reasons.append("that is nv, every velocity of the model; count only the joints between the world "
-                           "and the tool site's body")
+            reasons.append(tr("that is nv, every velocity of the model; count only the joints between the world "
+                              "and the tool site's body"))
         if reasons:
-            lines.extend(f"    {'it matches a usual slip' if k == 0 else 'or'}: {r}." for k, r in enumerate(reasons))
+            lines.extend("    " + (tr("it matches a usual slip: {reason}.", reason=r) if k == 0 else
+                                   tr("or: {reason}.", reason=r)) for k, r in enumerate(reasons))
         else:
-            lines.append("    it matches none of the usual slips; add up each joint's widths: hinge and slide "
-                         "1 and 1, ball 4 and 3, free 7 and 6.")
+            lines.append("    " + tr("it matches none of the usual slips; add up each joint's widths: hinge and slide "
+                                     "1 and 1, ball 4 and 3, free 7 and 6."))
     return Feedback(lines, ok)
 
 
@@ -221,44 +227,53 @@ def check_exercise_1_1(joints, kind, axis) -> Feedback:
     extra = [n for n in given_joints if n in all_joints and n not in truth]
     missing = [n for n in truth if n not in given_joints]
     if not (unknown or extra or missing):
-        lines.append(f"  right: {body} is moved by {', '.join(truth)}.")
+        lines.append(mark(True, tr("{body} is moved by {joints}.", body=body, joints=", ".join(truth))))
     else:
         ok = False
-        lines.append(f"  WRONG: you said {body} is moved by {', '.join(given_joints) or 'no joint'}; "
-                     f"it is moved by {', '.join(truth)}.")
+        lines.append(mark(False, tr("you said {body} is moved by {given}; it is moved by {joints}.", body=body,
+                                    given=", ".join(given_joints) or tr("no joint"), joints=", ".join(truth))))
         if unknown:
-            lines.append(f"    arm6 has no joint named {', '.join(map(repr, unknown))}; its joints are {', '.join(all_joints)}.")
+            lines.append("    " + tr("arm6 has no joint named {unknown}; its joints are {joints}.",
+                                     unknown=", ".join(map(repr, unknown)), joints=", ".join(all_joints)))
         for name in extra:
             moved = [r.body for r in joint_table(model) if r.name == name][0]
-            lines.append(f"    {name} moves the body {moved} (and whatever hangs below it), a branch that does not "
-                         f"hold {body}: a joint moves only its own body and that body's descendants.")
+            lines.append("    " + tr("{name} moves the body {moved} (and whatever hangs below it), a branch that does "
+                                     "not hold {body}: a joint moves only its own body and that body's descendants.",
+                                     name=name, moved=moved, body=body))
         arm_missing = [n for n in missing if n != joint]
         if arm_missing:
-            lines.append(f"    missing {', '.join(arm_missing)}: every joint on the path from the world down to "
-                         f"{body} moves it, not only its own joint (turning j1 swings the whole gripper).")
+            lines.append("    " + tr("missing {joints}: every joint on the path from the world down to {body} moves "
+                                     "it, not only its own joint (turning j1 swings the whole gripper).",
+                                     joints=", ".join(arm_missing), body=body))
         if joint in missing:
-            lines.append(f"    missing {joint}: the body's own joint moves it too.")
+            lines.append("    " + tr("missing {joint}: the body's own joint moves it too.", joint=joint))
 
     if kind == row.kind:
-        lines.append(f"  right: {joint} is a {row.kind} joint.")
+        lines.append(mark(True, tr("{joint} is a {kind} joint.", joint=joint, kind=row.kind)))
     else:
         ok = False
         known = {"hinge", "slide", "ball", "free"}
-        why = (f"its range is in metres ({row.range_text}) and it moves along its axis: that is a slide"
-               if kind in known else f"{kind!r} is not a MuJoCo joint type; use hinge, slide, ball or free")
-        lines.append(f"  WRONG: you said {joint} is a {kind!r} joint; {why}.")
+        if kind in known:
+            lines.append(mark(False, tr("you said {joint} is a {kind} joint; its range is in metres ({range}) and it "
+                                        "moves along its axis: that is a slide.", joint=joint, kind=repr(kind),
+                                        range=row.range_text)))
+        else:
+            lines.append(mark(False, tr("you said {joint} is a {kind} joint; {kind} is not a MuJoCo joint type; use "
+                                        "hinge, slide, ball or free.", joint=joint, kind=repr(kind))))
 
     unit = given_axis / np.linalg.norm(given_axis)
     if np.allclose(unit, row.axis, atol=1e-6):
-        lines.append(f"  right: its axis in {row.body}'s frame is {tuple(float(v) + 0.0 for v in row.axis)}.")
+        lines.append(mark(True, tr("its axis in {body}'s frame is {axis}.", body=row.body,
+                                   axis=tuple(float(v) + 0.0 for v in row.axis))))
     else:
         ok = False
-        lines.append(f"  WRONG: you said the axis is {tuple(float(v) for v in given_axis)}; in {row.body}'s frame it "
-                     f"is {tuple(float(v) + 0.0 for v in row.axis)}.")
+        lines.append(mark(False, tr("you said the axis is {given}; in {body}'s frame it is {axis}.",
+                                    given=tuple(float(v) for v in given_axis), body=row.body,
+                                    axis=tuple(float(v) + 0.0 for v in row.axis))))
         if np.allclose(unit, -row.axis, atol=1e-6):
-            lines.append("    the sign is flipped: (0, 1, 0) is finger_left's axis; the two fingers open in "
-                         "opposite directions, and finger_right's axis attribute says 0 -1 0.")
+            lines.append("    " + tr("the sign is flipped: (0, 1, 0) is finger_left's axis; the two fingers open in "
+                                     "opposite directions, and finger_right's axis attribute says 0 -1 0."))
         else:
-            lines.append("    read the axis attribute of the joint in the XML (or model.jnt_axis): it is "
-                         "written in the frame of the body that holds the joint.")
+            lines.append("    " + tr("read the axis attribute of the joint in the XML (or model.jnt_axis): it is "
+                                     "written in the frame of the body that holds the joint."))
     return Feedback(lines, ok)

@@ -22,9 +22,10 @@ import numpy as np
 from armbook._checks import callable_, finite_matrix, finite_vector, positive_length, whole_number
 from armbook.dh import dh_table_from_model, fk_dh
 from armbook.errors import InputValueError
-from armbook.exercises import Feedback, compare_with
+from armbook.exercises import Feedback, compare_with, mark
 from armbook.fk import KinematicChain, fk_mujoco
 from armbook.frames import invert_transform
+from armbook.language import N_, tr
 from armbook.models import load
 from armbook.planar import fk_2link
 
@@ -35,17 +36,17 @@ EXERCISE_3_1 = {"L1": 0.3, "L2": 0.3, "q_deg": (45.0, -30.0)}
 
 # Each slip changes one step of the calculation; the checker tries them alone and in pairs.
 SLIPS = {
-    "degrees": "the angles went into sin/cos as degrees where radians were expected "
-               "(np.sin(45) is the sine of 45 rad); convert with np.radians first",
-    "swapped": "sin and cos are swapped: the angle is measured from +Z (straight up) towards +X, "
-               "so x = L sin(θ) and z = L cos(θ), not the other way round (here, with q1 = 45°, "
-               "that is the same as swapping x and z)",
-    "relative": "the second link used q2 alone; its direction is the sum q1 + q2, because link 2 "
-                "is carried by link 1",
+    "degrees": N_("the angles went into sin/cos as degrees where radians were expected "
+                  "(np.sin(45) is the sine of 45 rad); convert with np.radians first"),
+    "swapped": N_("sin and cos are swapped: the angle is measured from +Z (straight up) towards +X, "
+                  "so x = L sin(θ) and z = L cos(θ), not the other way round (here, with q1 = 45°, "
+                  "that is the same as swapping x and z)"),
+    "relative": N_("the second link used q2 alone; its direction is the sum q1 + q2, because link 2 "
+                   "is carried by link 1"),
 }
 ONE_LINK = {
-    "link1_only": "that is the elbow, the end of link 1 only: add link 2's contribution",
-    "link2_only": "that is link 2's contribution alone: add the end of link 1 (the elbow)",
+    "link1_only": N_("that is the elbow, the end of link 1 only: add link 2's contribution"),
+    "link2_only": N_("that is link 2's contribution alone: add the end of link 1 (the elbow)"),
 }
 
 
@@ -65,6 +66,15 @@ def _with_slips(slips: tuple[str, ...], q_deg, L1: float, L2: float) -> np.ndarr
     return np.array([L1 * fx(q1) + L2 * fx(theta2), L1 * fz(q1) + L2 * fz(theta2)])
 
 
+def _joined(reasons: list[str]) -> str:
+    """The reasons of one, two or three slips in one sentence."""
+    if len(reasons) == 1:
+        return reasons[0]
+    if len(reasons) == 2:
+        return tr("{first}; and {second}", first=reasons[0], second=reasons[1])
+    return tr("{first}; and {second}; and {third}", first=reasons[0], second=reasons[1], third=reasons[2])
+
+
 def check_exercise_3_1(answer, tol: float = 5e-4) -> Feedback:
     """Check a hand-computed tip position ``answer`` = (x, z) in metres for :data:`EXERCISE_3_1`.
 
@@ -78,28 +88,33 @@ def check_exercise_3_1(answer, tol: float = 5e-4) -> Feedback:
     link1, link2 = link_contributions(q_deg, L1, L2)
     q1, q2 = q_deg
     work = [
-        f"  link 1: L1 (sin q1, cos q1) = {L1:g} (sin {q1:g}°, cos {q1:g}°) = ({link1[0]:.4f}, {link1[1]:.4f}) m",
-        f"  link 2: L2 (sin(q1+q2), cos(q1+q2)) = {L2:g} (sin {q1 + q2:g}°, cos {q1 + q2:g}°) = ({link2[0]:.4f}, {link2[1]:.4f}) m",
-        f"  tip = link 1 + link 2 = ({truth[0]:.4f}, {truth[1]:.4f}) m",
+        "  " + tr("link 1: L1 (sin q1, cos q1) = {L1:g} (sin {q1:g}°, cos {q1:g}°) = ({x:.4f}, {z:.4f}) m",
+                  L1=L1, q1=q1, x=link1[0], z=link1[1]),
+        "  " + tr("link 2: L2 (sin(q1+q2), cos(q1+q2)) = {L2:g} (sin {angle:g}°, cos {angle:g}°) = ({x:.4f}, {z:.4f}) m",
+                  L2=L2, angle=q1 + q2, x=link2[0], z=link2[1]),
+        "  " + tr("tip = link 1 + link 2 = ({x:.4f}, {z:.4f}) m", x=truth[0], z=truth[1]),
     ]
-    said = f"you said (x, z) = ({given[0]:.4f}, {given[1]:.4f}) m"
     if np.all(np.abs(given - truth) <= tol):
-        return Feedback([f"  right: {said}, within {tol:g} m of the tip.", *work], True)
-    lines = [f"  WRONG: {said}; the tip is ({truth[0]:.4f}, {truth[1]:.4f}) m."]
+        return Feedback([mark(True, tr("you said (x, z) = ({x:.4f}, {z:.4f}) m, within {tol:g} m of the tip.",
+                                       x=given[0], z=given[1], tol=tol)), *work], True)
+    lines = [mark(False, tr("you said (x, z) = ({x:.4f}, {z:.4f}) m; the tip is ({tip_x:.4f}, {tip_z:.4f}) m.",
+                            x=given[0], z=given[1], tip_x=truth[0], tip_z=truth[1]))]
     close = lambda p: bool(np.all(np.abs(given - p) <= tol))  # noqa: E731
     diagnosis = None
     for count in (1, 2, 3):
         for slips in itertools.combinations(SLIPS, count):
             if diagnosis is None and close(_with_slips(slips, q_deg, L1, L2)):
-                reasons = "; and ".join(SLIPS[s] for s in slips)
-                diagnosis = f"it matches {'a' if count == 1 else str(count)} common slip{'s' if count > 1 else ''}: {reasons}."
+                reasons = _joined([tr(SLIPS[s]) for s in slips])
+                diagnosis = (tr("it matches a common slip: {reasons}.", reasons=reasons) if count == 1 else
+                             tr("it matches {count} common slips: {reasons}.", count=count, reasons=reasons))
     if diagnosis is None and close(link1):
-        diagnosis = f"it matches one link only: {ONE_LINK['link1_only']}."
+        diagnosis = tr("it matches one link only: {reason}.", reason=tr(ONE_LINK["link1_only"]))
     if diagnosis is None and close(link2):
-        diagnosis = f"it matches one link only: {ONE_LINK['link2_only']}."
+        diagnosis = tr("it matches one link only: {reason}.", reason=tr(ONE_LINK["link2_only"]))
     if diagnosis is None and np.all(np.abs(given / 1000.0 - truth) <= tol):
-        diagnosis = "it is the right tip in millimetres; the exercise asks for metres."
-    lines.append("  " + (diagnosis or "it matches none of the usual slips; compare your two link contributions with these:"))
+        diagnosis = tr("it is the right tip in millimetres; the exercise asks for metres.")
+    lines.append("  " + (diagnosis or tr("it matches none of the usual slips; compare your two link contributions "
+                                         "with these:")))
     return Feedback(lines + work, False)
 
 
@@ -109,13 +124,15 @@ def check_exercise_3_1(answer, tol: float = 5e-4) -> Feedback:
 #: give DH rows 3 and 4 as [[a, alpha (deg), d, theta offset (deg)], ...].
 EXERCISE_3_2 = {"body": "link4", "pos": (-0.32, 0.0, 0.05), "rows": (3, 4)}
 _ENTRIES = ("a", "α", "d", "θ offset")
+#: How each entry is named in the feedback, in the reader's language.
+_ENTRY_NAMES = {"a": "a", "α": "α", "d": "d", "θ offset": N_("θ offset")}
 _ANGLE = (False, True, False, True)
 _WHY_SIGN = {
-    "α": "α_i turns z_(i-1) into z_i about x_i by the right-hand rule: check which way the next joint's "
-         "axis points after the turn",
-    "d": "d_4 is measured along z_3, J4's axis, which points along +X, while the forearm reaches towards -X: "
-         "the wrist centre lies behind frame 3, so d_4 is negative",
-    "a": "a_i is a distance along x_i, which points from z_(i-1) to z_i, so it is never negative",
+    "α": N_("α_i turns z_(i-1) into z_i about x_i by the right-hand rule: check which way the next joint's "
+            "axis points after the turn"),
+    "d": N_("d_4 is measured along z_3, J4's axis, which points along +X, while the forearm reaches towards -X: "
+            "the wrist centre lies behind frame 3, so d_4 is negative"),
+    "a": N_("a_i is a distance along x_i, which points from z_(i-1) to z_i, so it is never negative"),
 }
 
 
@@ -138,18 +155,18 @@ def _entry_diagnosis(key: str, given: float, truth: float, original: float, othe
                      close: Callable[[float, float], bool]) -> str:
     """Why one entry of a DH row is wrong, as far as the usual slips tell."""
     if truth != 0.0 and close(given, -truth):
-        return f"the sign is flipped: {_WHY_SIGN[key]}"
+        return tr("the sign is flipped: {why}", why=tr(_WHY_SIGN[key]))
     if key in ("α", "θ offset") and close(given, math.radians(truth)):
-        return "that is the angle in radians; the table asks for degrees"
+        return tr("that is the angle in radians; the table asks for degrees")
     if key in ("a", "d") and close(given / 1000.0, truth):
-        return "that is millimetres; the table asks for metres"
+        return tr("that is millimetres; the table asks for metres")
     if not close(original, truth) and close(given, original):
-        return (f"that is the unchanged arm6's value; in this variant link4 sits at "
-                f"{EXERCISE_3_2['pos']} m from link3, so it changes")
+        return tr("that is the unchanged arm6's value; in this variant link4 sits at {pos} m from link3, "
+                  "so it changes", pos=EXERCISE_3_2["pos"])
     if key in ("a", "d") and abs(other_length) > 0 and close(abs(given), abs(other_length)):
-        return ("a_3 and d_4 are swapped: the rise of J4 above the elbow axis is the distance between the J3 and J4 "
-                "axes (a_3, along their common normal); the forearm runs along J4's own axis (d_4)")
-    return "compare with the row-by-row reading of the arm6 table in the chapter"
+        return tr("a_3 and d_4 are swapped: the rise of J4 above the elbow axis is the distance between the J3 and "
+                  "J4 axes (a_3, along their common normal); the forearm runs along J4's own axis (d_4)")
+    return tr("compare with the row-by-row reading of the arm6 table in the chapter")
 
 
 def check_exercise_3_2(rows, tol_m: float = 5e-4, tol_deg: float = 0.5) -> Feedback:
@@ -171,14 +188,17 @@ def check_exercise_3_2(rows, tol_m: float = 5e-4, tol_deg: float = 0.5) -> Feedb
             tol = tol_deg if _ANGLE[j] else tol_m
             close = lambda u, v, tol=tol: abs(u - v) <= tol  # noqa: E731
             unit = "°" if _ANGLE[j] else " m"
-            said = f"row {i} {key}_{i} = {given[k, j]:g}{unit}"
+            entry = tr(_ENTRY_NAMES[key])
             if close(given[k, j], truth[k, j]):
-                lines.append(f"  right: {said}")
+                lines.append(mark(True, tr("row {i} {entry}_{i} = {value:g}{unit}", i=i, entry=entry,
+                                           value=given[k, j], unit=unit)))
                 continue
             ok = False
             other = truth[1 - k, 2 if key == "a" else 0]  # a_3 <-> d_4, the pair readers swap
             why = _entry_diagnosis(key, given[k, j], truth[k, j], original[k, j], other, close)
-            lines.append(f"  WRONG: {said}; it is {round(truth[k, j], 4) + 0.0:g}{unit}: {why}.")
+            lines.append(mark(False, tr("row {i} {entry}_{i} = {value:g}{unit}; it is {truth:g}{unit}: {why}.",
+                                        i=i, entry=entry, value=given[k, j], unit=unit,
+                                        truth=round(truth[k, j], 4) + 0.0, why=why)))
     return Feedback(lines, ok)
 
 
@@ -208,19 +228,19 @@ def _exercise_3_3_slips() -> dict[str, tuple[np.ndarray, str]]:
     T_world_tool, T_world_dh0 = chain.fk(q), table.T_world_dh0
     T_dh0_world = invert_transform(T_world_dh0)
     return {
-        "world": (T_world_tool, "that is T_world_tool, the tool in world coordinates; the exercise asks for the "
-                                "same pose in DH frame 0"),
-        "forward": (T_world_dh0 @ T_world_tool, "you multiplied by T_world_dh0, not by its inverse: the frame names "
-                    "must chain, T_dh0_world · T_world_tool (the inner 'world's cancel), and T_dh0_world is the "
-                    "inverse of T_world_dh0"),
-        "side": (T_world_tool @ T_dh0_world, "the inverse is on the wrong side: T_world_tool · T_dh0_world does not "
-                 "chain (tool next to dh0); put T_dh0_world on the left"),
-        "inverse": (invert_transform(T_dh0_world @ T_world_tool), "that is T_tool_dh0, frame 0 seen from the tool: "
-                    "the inverse of the pose asked for"),
-        "transpose": (T_world_dh0.T @ T_world_tool, "the transpose of a 4x4 transform is not its inverse (only the "
-                      "rotation block inverts by transposing); use invert_transform or np.linalg.inv"),
-        "flange": (fk_dh(table, q), "that is DH frame 6 in frame 0, not the tool: the tool site is turned against "
-                   "frame 6, so multiply by T_dh6_tool (table.T_dhn_site) on the right"),
+        "world": (T_world_tool, N_("that is T_world_tool, the tool in world coordinates; the exercise asks for "
+                                   "the same pose in DH frame 0.")),
+        "forward": (T_world_dh0 @ T_world_tool, N_("you multiplied by T_world_dh0, not by its inverse: the frame "
+                    "names must chain, T_dh0_world · T_world_tool (the inner 'world's cancel), and T_dh0_world is "
+                    "the inverse of T_world_dh0.")),
+        "side": (T_world_tool @ T_dh0_world, N_("the inverse is on the wrong side: T_world_tool · T_dh0_world does "
+                 "not chain (tool next to dh0); put T_dh0_world on the left.")),
+        "inverse": (invert_transform(T_dh0_world @ T_world_tool), N_("that is T_tool_dh0, frame 0 seen from the "
+                    "tool: the inverse of the pose asked for.")),
+        "transpose": (T_world_dh0.T @ T_world_tool, N_("the transpose of a 4x4 transform is not its inverse (only "
+                      "the rotation block inverts by transposing); use invert_transform or np.linalg.inv.")),
+        "flange": (fk_dh(table, q), N_("that is DH frame 6 in frame 0, not the tool: the tool site is turned "
+                   "against frame 6, so multiply by T_dh6_tool (table.T_dhn_site) on the right.")),
     }
 
 
@@ -233,19 +253,21 @@ def check_exercise_3_3(T_dh0_tool, tol: float = 1e-6) -> Feedback:
     truth = exercise_3_3_reference()
     dp = float(np.abs(given[:3, 3] - truth[:3, 3]).max())
     dR = float(np.abs(given[:3, :3] - truth[:3, :3]).max())
-    parts = (f"  tool position in frame 0: yours {np.array2string(given[:3, 3], precision=4)} m, "
-             f"right {np.array2string(truth[:3, 3] + 0.0, precision=4)} m (largest difference {dp:.1e} m); "
-             f"rotation: largest entry difference {dR:.1e}")
+    parts = "  " + tr("tool position in frame 0: yours {yours} m, right {right} m (largest difference {dp:.1e} m); "
+                      "rotation: largest entry difference {dR:.1e}",
+                      yours=np.array2string(given[:3, 3], precision=4),
+                      right=np.array2string(truth[:3, 3] + 0.0, precision=4), dp=dp, dR=dR)
     if np.abs(given - truth).max() <= tol:
-        return Feedback(["  right: T_dh0_tool = T_dh0_world · T_world_tool, with T_dh0_world = inv(T_world_dh0).",
+        return Feedback([mark(True, tr("T_dh0_tool = T_dh0_world · T_world_tool, with T_dh0_world = inv(T_world_dh0).")),
                          parts], True)
     for candidate, why in _exercise_3_3_slips().values():
         if np.abs(given - candidate).max() <= tol:
-            return Feedback([f"  WRONG: {why}.", parts], False)
-    where = "the rotation is right but the position is not" if dR <= tol else (
-        "the position is right but the rotation is not" if dp <= tol else "both the position and the rotation differ")
-    return Feedback([f"  WRONG: {where}; it matches none of the usual slips. Chain the names: "
-                     f"T_dh0_tool = T_dh0_world · T_world_tool.", parts], False)
+            return Feedback([mark(False, tr(why)), parts], False)
+    where = tr("the rotation is right but the position is not") if dR <= tol else (
+        tr("the position is right but the rotation is not") if dp <= tol else
+        tr("both the position and the rotation differ"))
+    return Feedback([mark(False, tr("{where}; it matches none of the usual slips. Chain the names: "
+                                    "T_dh0_tool = T_dh0_world · T_world_tool.", where=where)), parts], False)
 
 
 # --- write it yourself: FK as a product of transforms ---------------------------------------------
@@ -269,7 +291,7 @@ def compare_fk(my_fk: Callable, n: int = 200, tol: float = 1e-12) -> Feedback:
     cases = fk_cases(n)
     reference = lambda q: fk_mujoco(model, data, chain, q)  # noqa: E731
     describe = lambda args: "q = (" + ", ".join(f"{math.degrees(v):.1f}" for v in args[0]) + ")°"  # noqa: E731
-    feedback = compare_with(my_fk, reference, cases, "T_world_tool (4x4, m)", describe, tol=tol)
+    feedback = compare_with(my_fk, reference, cases, tr("T_world_tool (4x4, m)"), describe, tol=tol)
     if feedback.all_correct:
         return feedback
     try:
@@ -277,9 +299,11 @@ def compare_fk(my_fk: Callable, n: int = 200, tol: float = 1e-12) -> Feedback:
     except Exception:  # noqa: BLE001 (already reported by compare_with)
         return feedback
     T_true = reference(*cases[0])
-    missing = {"T_world_dh0 on the left (the pedestal: world -> DH frame 0)": invert_transform(table.T_world_dh0) @ T_true,
-               "T_dh6_tool on the right (DH frame 6 -> tool site)": T_true @ invert_transform(table.T_dhn_site)}
-    for name, T in missing.items():
+    missing = {N_("At q = 0 yours is the library's pose without T_world_dh0 on the left (the pedestal: world -> "
+                  "DH frame 0): multiply it in."): invert_transform(table.T_world_dh0) @ T_true,
+               N_("At q = 0 yours is the library's pose without T_dh6_tool on the right (DH frame 6 -> tool site): "
+                  "multiply it in."): T_true @ invert_transform(table.T_dhn_site)}
+    for message, T in missing.items():
         if mine.shape == (4, 4) and np.abs(mine - T).max() <= 1e-9:
-            feedback.lines.append(f"  At q = 0 yours is the library's pose without {name}: multiply it in.")
+            feedback.lines.append("  " + tr(message))
     return feedback

@@ -15,7 +15,8 @@ import numpy as np
 
 from armbook._checks import finite_vector, float_array, positive_number
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback
+from armbook.exercises import Feedback, mark
+from armbook.language import tr
 from armbook.planar import fk_2link, ik_2link
 from armbook.workspace import annulus_radii_chain, reach_report
 
@@ -53,8 +54,11 @@ def check_exercise_4_1(answers: Sequence[bool] | Mapping[tuple[float, float], bo
         truth = reach_report(p, EXERCISE_4_1["L1"], EXERCISE_4_1["L2"])
         right = a == truth.reachable
         ok &= right
-        said = "reachable" if a else "unreachable"
-        lines.append(f"  {'right' if right else 'WRONG'}: {p} you said {said}; {truth.reason}")
+        if a:
+            text = tr("{p} you said reachable; {reason}", p=p, reason=truth.reason)
+        else:
+            text = tr("{p} you said unreachable; {reason}", p=p, reason=truth.reason)
+        lines.append(mark(right, text))
     return Feedback(lines, ok)
 
 
@@ -76,22 +80,23 @@ def _diagnose_elbow(pair: np.ndarray, solutions: dict[str, np.ndarray], tol_deg:
     L1, L2 = EXERCISE_4_2["L1"], EXERCISE_4_2["L2"]
     for name, q in solutions.items():
         if np.all(np.abs(pair - np.radians(q)) <= math.radians(tol_deg)):
-            return f"these are the angles of {name} in radians; the exercise asks for degrees (np.degrees)"
+            return tr("these are the angles of {name} in radians; the exercise asks for degrees (np.degrees)",
+                      name=tr(name))
         if _same_angles(pair, (q[0], -q[1]), tol_deg):
-            return (f"the mirror mistake: q2 has the sign of the other elbow but q1 is still {name}'s. "
-                    "Mirroring the elbow moves the upper arm too: q1 = atan2(x, z) - atan2(L2 sin q2, L1 + L2 cos q2) "
-                    "with the signed q2")
+            return tr("the mirror mistake: q2 has the sign of the other elbow but q1 is still {name}'s. "
+                      "Mirroring the elbow moves the upper arm too: q1 = atan2(x, z) - atan2(L2 sin q2, L1 + L2 cos q2) "
+                      "with the signed q2", name=tr(name))
         q2_interior = math.copysign(180.0 - abs(q[1]), q[1])
         if abs(_wrapped_deg(pair[1] - q2_interior)) <= tol_deg or abs(_wrapped_deg(pair[1] + q2_interior)) <= tol_deg:
-            return ("q2 looks like the triangle's interior angle at the elbow; q2 is measured from the stretched arm, "
-                    "so q2 = ±(180° - interior angle), and cos q2 = (r² - L1² - L2²) / (2 L1 L2)")
+            return tr("q2 looks like the triangle's interior angle at the elbow; q2 is measured from the stretched arm, "
+                      "so q2 = ±(180° - interior angle), and cos q2 = (r² - L1² - L2²) / (2 L1 L2)")
         beta = math.degrees(math.atan2(L2 * math.sin(math.radians(q[1])), L1 + L2 * math.cos(math.radians(q[1]))))
         if _same_angles(pair, (math.degrees(math.atan2(z, x)) - beta, q[1]), tol_deg):
-            return ("q1 was measured from +X (atan2(z, x)); in this book a joint angle is measured from +Z "
-                    "towards +X, so the direction to the point is atan2(x, z)")
+            return tr("q1 was measured from +X (atan2(z, x)); in this book a joint angle is measured from +Z "
+                      "towards +X, so the direction to the point is atan2(x, z)")
     tip = fk_2link(np.radians(pair), L1, L2)
-    return (f"these angles put the tip at ({tip[0]:.3f}, {tip[1]:.3f}) m; run them through fk_2link "
-            "and compare with the target")
+    return tr("these angles put the tip at ({x:.3f}, {z:.3f}) m; run them through fk_2link "
+              "and compare with the target", x=tip[0], z=tip[1])
 
 
 def check_exercise_4_2(answer, tol_deg: float = 0.1) -> Feedback:
@@ -109,20 +114,24 @@ def check_exercise_4_2(answer, tol_deg: float = 0.1) -> Feedback:
     L1, L2, target = EXERCISE_4_2["L1"], EXERCISE_4_2["L2"], EXERCISE_4_2["target"]
     solutions = ik_2link(target, L1, L2).solutions
     solutions_deg = {name: np.degrees(q) for name, q in solutions.items()}
-    lines, matched = [], []
+    lines, matched, ok = [], [], True
     for pair in pairs:
-        said = f"you said (q1, q2) = ({pair[0]:.2f}°, {pair[1]:.2f}°)"
+        angles = dict(q1=pair[0], q2=pair[1])
         name = next((n for n, q in solutions_deg.items() if _same_angles(pair, q, tol_deg)), None)
         if name is None:
-            lines.append(f"  WRONG: {said}: {_diagnose_elbow(pair, solutions_deg, tol_deg)}.")
+            ok = False
+            lines.append(mark(False, tr("you said (q1, q2) = ({q1:.2f}°, {q2:.2f}°): {reason}.",
+                                        reason=_diagnose_elbow(pair, solutions_deg, tol_deg), **angles)))
         elif name in matched:
-            lines.append(f"  WRONG: {said}: that is {name} again; the other elbow is the mirror image, "
-                         "q2 of the opposite sign and a different q1.")
+            ok = False
+            lines.append(mark(False, tr("you said (q1, q2) = ({q1:.2f}°, {q2:.2f}°): that is {name} again; the other "
+                                        "elbow is the mirror image, q2 of the opposite sign and a different q1.",
+                                        name=tr(name), **angles)))
         else:
             tip = fk_2link(np.radians(pair), L1, L2)
-            lines.append(f"  right: {said}: {name}, tip at ({tip[0]:.4f}, {tip[1]:.4f}) m.")
+            lines.append(mark(True, tr("you said (q1, q2) = ({q1:.2f}°, {q2:.2f}°): {name}, tip at ({x:.4f}, {z:.4f}) m.",
+                                       name=tr(name), x=tip[0], z=tip[1], **angles)))
         matched.append(name)
-    ok = all(line.startswith("  right") for line in lines)
     return Feedback(lines + _elbow_work(solutions_deg), ok)
 
 
@@ -131,12 +140,14 @@ def _elbow_work(solutions_deg: dict[str, np.ndarray]) -> list[str]:
     (x, z), L1, L2 = EXERCISE_4_2["target"], EXERCISE_4_2["L1"], EXERCISE_4_2["L2"]
     r2 = x * x + z * z
     cos_q2 = (r2 - L1 * L1 - L2 * L2) / (2 * L1 * L2)
-    lines = [f"  r² = {r2:.4f} m² (r = {math.sqrt(r2):.4f} m, inside [{abs(L1 - L2):.2f}, {L1 + L2:.2f}] m: two solutions); "
-             f"cos q2 = (r² - L1² - L2²) / (2 L1 L2) = {cos_q2:.4f}; atan2(x, z) = {math.degrees(math.atan2(x, z)):.2f}°"]
+    lines = ["  " + tr("r² = {r2:.4f} m² (r = {r:.4f} m, inside [{r_min:.2f}, {r_max:.2f}] m: two solutions); "
+                       "cos q2 = (r² - L1² - L2²) / (2 L1 L2) = {cos_q2:.4f}; atan2(x, z) = {direction:.2f}°",
+                       r2=r2, r=math.sqrt(r2), r_min=abs(L1 - L2), r_max=L1 + L2, cos_q2=cos_q2,
+                       direction=math.degrees(math.atan2(x, z)))]
     for name, (q1, q2) in solutions_deg.items():
         beta = math.degrees(math.atan2(L2 * math.sin(math.radians(q2)), L1 + L2 * math.cos(math.radians(q2))))
-        lines.append(f"  {name}: q2 = {q2:+.2f}°, correction atan2(L2 sin q2, L1 + L2 cos q2) = {beta:+.2f}°, "
-                     f"q1 = {q1:.2f}°")
+        lines.append("  " + tr("{name}: q2 = {q2:+.2f}°, correction atan2(L2 sin q2, L1 + L2 cos q2) = {beta:+.2f}°, "
+                               "q1 = {q1:.2f}°", name=tr(name), q1=q1, q2=q2, beta=beta))
     return lines
 
 
@@ -156,31 +167,36 @@ def check_exercise_4_3(answer, tol: float = 5e-4) -> Feedback:
     longest, others = lengths.max(), lengths.sum() - lengths.max()
     close = lambda a, b: abs(a - b) <= tol  # noqa: E731
     if close(r_min * 1e-3, true_min) and close(r_max * 1e-3, true_max):
-        return Feedback([f"  WRONG: ({r_min:g}, {r_max:g}) are the right radii in millimetres; "
-                         "the exercise asks for metres."], False)
+        return Feedback([mark(False, tr("({r_min:g}, {r_max:g}) are the right radii in millimetres; "
+                                        "the exercise asks for metres.", r_min=r_min, r_max=r_max))], False)
     if close(r_min, true_max) and close(r_max, true_min):
-        return Feedback([f"  WRONG: ({r_min:g}, {r_max:g}): the right radii in the wrong order; "
-                         "give (r_min, r_max)."], False)
+        return Feedback([mark(False, tr("({r_min:g}, {r_max:g}): the right radii in the wrong order; "
+                                        "give (r_min, r_max).", r_min=r_min, r_max=r_max))], False)
     lines = []
-    if close(r_max, true_max):
-        lines.append(f"  right: r_max = {r_max:g} m = L1 + L2 + L3, the arm stretched.")
+    max_right = close(r_max, true_max)
+    if max_right:
+        lines.append(mark(True, tr("r_max = {r_max:g} m = L1 + L2 + L3, the arm stretched.", r_max=r_max)))
     elif close(r_max, L1 + L2):
-        lines.append(f"  WRONG: r_max = {r_max:g} m is L1 + L2; the third link adds its {L3:g} m: "
-                     f"r_max = {true_max:.3f} m.")
+        lines.append(mark(False, tr("r_max = {r_max:g} m is L1 + L2; the third link adds its {L3:g} m: "
+                                    "r_max = {true_max:.3f} m.", r_max=r_max, L3=L3, true_max=true_max)))
     else:
-        lines.append(f"  WRONG: r_max = {r_max:g} m; stretched, the links add up: r_max = {true_max:.3f} m.")
-    rule = (f"the tip can fold back to the shoulder unless one link is longer than the others together; "
-            f"here the {longest:g} m link beats {others:g} m, so r_min = {longest:g} - {others:g} = {true_min:.3f} m")
-    if close(r_min, true_min):
-        lines.append(f"  right: r_min = {r_min:g} m: {rule}.")
+        lines.append(mark(False, tr("r_max = {r_max:g} m; stretched, the links add up: r_max = {true_max:.3f} m.",
+                                    r_max=r_max, true_max=true_max)))
+    rule = tr("the tip can fold back to the shoulder unless one link is longer than the others together; "
+              "here the {longest:g} m link beats {others:g} m, so r_min = {longest:g} - {others:g} = {true_min:.3f} m",
+              longest=longest, others=others, true_min=true_min)
+    min_right = close(r_min, true_min)
+    if min_right:
+        lines.append(mark(True, tr("r_min = {r_min:g} m: {rule}.", r_min=r_min, rule=rule)))
     elif close(r_min, abs(L1 - L2)):
-        lines.append(f"  WRONG: r_min = {r_min:g} m is the 2-link |L1 - L2|; link 3 can fold back too: {rule}.")
+        lines.append(mark(False, tr("r_min = {r_min:g} m is the 2-link |L1 - L2|; link 3 can fold back too: {rule}.",
+                                    r_min=r_min, rule=rule)))
     elif close(r_min, 0.0):
-        lines.append(f"  WRONG: r_min = 0 holds only when no link is longer than the other two together: {rule}.")
+        lines.append(mark(False, tr("r_min = 0 holds only when no link is longer than the other two together: {rule}.",
+                                    rule=rule)))
     elif close(r_min, abs(L1 - L2 - L3)):
-        lines.append(f"  WRONG: r_min = {r_min:g} m = |L1 - L2 - L3| is one way of folding the links back, "
-                     f"which is not the closest fold: {rule}.")
+        lines.append(mark(False, tr("r_min = {r_min:g} m = |L1 - L2 - L3| is one way of folding the links back, "
+                                    "which is not the closest fold: {rule}.", r_min=r_min, rule=rule)))
     else:
-        lines.append(f"  WRONG: r_min = {r_min:g} m: {rule}.")
-    ok = all(line.startswith("  right") for line in lines)
-    return Feedback(lines, ok)
+        lines.append(mark(False, tr("r_min = {r_min:g} m: {rule}.", r_min=r_min, rule=rule)))
+    return Feedback(lines, bool(max_right and min_right))

@@ -15,8 +15,9 @@ import math
 import numpy as np
 
 from armbook._checks import finite_number, finite_vector, positive_number
-from armbook.exercises import Feedback, is_close
+from armbook.exercises import Feedback, is_close, mark
 from armbook.fk import KinematicChain
+from armbook.language import tr
 from armbook.models import load_model
 from armbook.workspace import reach_bound
 from armbook.workspace6 import expected_in_limit_fraction, sample_workspace
@@ -56,21 +57,23 @@ def _diagnose_radius(value: float, parts: dict[str, float], rtol: float) -> str 
     upper, forearm, tool, shoulder = parts["upper"], parts["forearm"], parts["tool"], parts["shoulder"]
     x, _, z = EXERCISE_5_1["wrist_from_elbow"]
     slips = [
-        (upper + abs(x) + tool, f"you took only the offset's x part, {abs(x):g} m; the wrist centre is "
-                                f"|(-0.32, 0, 0.04)| = {forearm:.4f} m from the elbow"),
-        (upper + abs(x) + abs(z) + tool, "you added the offset's components; its length is the square root "
-                                         f"of the sum of squares, {forearm:.4f} m"),
-        (upper + forearm, f"that reaches the wrist centre only; the {tool:g} m tool adds to it"),
-        (shoulder + upper + forearm + tool, f"that is measured from the floor; the sphere is centred at the "
-                                            f"shoulder, {shoulder:.2f} m up, so leave the pedestal out"),
-        (0.26 + math.hypot(0.28, 0.03) + 0.115, "that is this chapter's arm6, not the longer variant"),
+        (upper + abs(x) + tool, lambda: tr("you took only the offset's x part, {x:g} m; the wrist centre is "
+                                           "|(-0.32, 0, 0.04)| = {forearm:.4f} m from the elbow",
+                                           x=abs(x), forearm=forearm)),
+        (upper + abs(x) + abs(z) + tool, lambda: tr("you added the offset's components; its length is the square root "
+                                                    "of the sum of squares, {forearm:.4f} m", forearm=forearm)),
+        (upper + forearm, lambda: tr("that reaches the wrist centre only; the {tool:g} m tool adds to it", tool=tool)),
+        (shoulder + upper + forearm + tool, lambda: tr("that is measured from the floor; the sphere is centred at the "
+                                                       "shoulder, {shoulder:.2f} m up, so leave the pedestal out",
+                                                       shoulder=shoulder)),
+        (0.26 + math.hypot(0.28, 0.03) + 0.115, lambda: tr("that is this chapter's arm6, not the longer variant")),
     ]
     for wrong, reason in slips:
         if is_close(value, wrong, rtol):
-            return reason
+            return reason()
     truth = upper + forearm + tool
     if is_close(value / 1000.0, truth, rtol):
-        return "that is the right radius in millimetres; the exercise asks for metres"
+        return tr("that is the right radius in millimetres; the exercise asks for metres")
     return None
 
 
@@ -86,28 +89,32 @@ def check_exercise_5_1(answer, rtol: float = 5e-4) -> Feedback:
     x, y, z = EXERCISE_5_1["wrist_from_elbow"]
     parts = {"upper": true_R - math.hypot(x, y, z) - EXERCISE_5_1["tool"], "forearm": math.hypot(x, y, z),
              "tool": EXERCISE_5_1["tool"], "shoulder": shoulder}
-    work = (f"upper arm {parts['upper']:.3f} + |({x:g}, {y:g}, {z:g})| = {parts['forearm']:.4f} "
-            f"+ tool {parts['tool']:.3f} = {true_R:.4f} m")
+    work = tr("upper arm {upper:.3f} + |({x:g}, {y:g}, {z:g})| = {forearm:.4f} + tool {tool:.3f} = {R:.4f} m",
+              upper=parts["upper"], x=x, y=y, z=z, forearm=parts["forearm"], tool=parts["tool"], R=true_R)
     lines = []
-    if is_close(R, true_R, rtol):
-        lines.append(f"  right: R = {R:g} m = {work}.")
+    R_right = is_close(R, true_R, rtol)
+    if R_right:
+        lines.append(mark(True, tr("R = {R:g} m = {work}.", R=R, work=work)))
     else:
-        reason = _diagnose_radius(R, parts, rtol) or "compare the three distances after the shoulder"
-        lines.append(f"  WRONG: R = {R:g} m: {reason}. The bound is {work}.")
-    if is_close(z_top, true_top, rtol):
-        lines.append(f"  right: z_top = {z_top:g} m: the shoulder's {shoulder:.2f} m plus R, the arm stretched "
-                     "straight up (q3 and q5 for that pose are inside the ranges).")
+        reason = _diagnose_radius(R, parts, rtol) or tr("compare the three distances after the shoulder")
+        lines.append(mark(False, tr("R = {R:g} m: {reason}. The bound is {work}.", R=R, reason=reason, work=work)))
+    top_right = is_close(z_top, true_top, rtol)
+    if top_right:
+        lines.append(mark(True, tr("z_top = {z_top:g} m: the shoulder's {shoulder:.2f} m plus R, the arm stretched "
+                                   "straight up (q3 and q5 for that pose are inside the ranges).",
+                                   z_top=z_top, shoulder=shoulder)))
     elif is_close(z_top, true_R, rtol):
-        lines.append(f"  WRONG: z_top = {z_top:g} m is R, measured from the shoulder; the floor is {shoulder:.2f} m "
-                     f"lower, so z_top = {true_top:.4f} m.")
+        lines.append(mark(False, tr("z_top = {z_top:g} m is R, measured from the shoulder; the floor is {shoulder:.2f} m "
+                                    "lower, so z_top = {true_top:.4f} m.", z_top=z_top, shoulder=shoulder,
+                                    true_top=true_top)))
     elif is_close(z_top - shoulder, R, rtol):
-        lines.append(f"  WRONG: z_top = {z_top:g} m is the shoulder height plus your R; with the right R it is "
-                     f"{true_top:.4f} m.")
+        lines.append(mark(False, tr("z_top = {z_top:g} m is the shoulder height plus your R; with the right R it is "
+                                    "{true_top:.4f} m.", z_top=z_top, true_top=true_top)))
     else:
-        lines.append(f"  WRONG: z_top = {z_top:g} m: stretched straight up, the tool is {shoulder:.2f} m + R "
-                     f"= {true_top:.4f} m above the floor.")
-    ok = all(line.startswith("  right") for line in lines)
-    return Feedback(lines, ok)
+        lines.append(mark(False, tr("z_top = {z_top:g} m: stretched straight up, the tool is {shoulder:.2f} m + R "
+                                    "= {true_top:.4f} m above the floor.", z_top=z_top, shoulder=shoulder,
+                                    true_top=true_top)))
+    return Feedback(lines, bool(R_right and top_right))
 
 
 # --- 5.2: the in-limit fraction --------------------------------------------------------------------
@@ -135,27 +142,34 @@ def check_exercise_5_2(answer: float, rtol: float = 5e-3, n_draws: int = 200_000
     spans = {j.name: (j.upper - j.lower) / (2 * np.pi) for j in chain.joints}
     measured = sample_workspace(chain, n_draws, seed=52).n_limited / n_draws
     factors = " x ".join(f"{min(1.0, s):.4g}" for s in spans.values())
-    work = f"  Π min(1, span / 360°) = {factors} = {truth:.4f}; measured on {n_draws:,} draws: {measured:.4f}"
+    work = "  " + tr("Π min(1, span / 360°) = {factors} = {truth:.4f}; measured on {n_draws:,} draws: {measured:.4f}",
+                     factors=factors, truth=truth, n_draws=n_draws, measured=measured)
     if is_close(given, truth, rtol):
-        return Feedback([f"  right: {given:g} of the draws fit all six ranges.", work], True)
+        return Feedback([mark(True, tr("{given:g} of the draws fit all six ranges.", given=given)), work], True)
     over = [n for n, s in spans.items() if s > 1]
     uncapped = [names for k in range(1, len(over) + 1) for names in itertools.combinations(over, k)
                 if is_close(given, truth * float(np.prod([spans[n] for n in names])), rtol)]
     reason = None
     if uncapped:
-        reason = (f"{' and '.join(uncapped[0])} may turn more than a full turn; such a joint accepts every angle, so its "
-                  "factor is 1, not span / 360° (that would make a probability above one for it alone)")
+        reason = tr("{joints} may turn more than a full turn; such a joint accepts every angle, so its "
+                    "factor is 1, not span / 360° (that would make a probability above one for it alone)",
+                    joints=tr(" and ").join(uncapped[0]))
     elif is_close(given / 100.0, truth, rtol):
-        reason = "that is the right share in percent; give a fraction between 0 and 1"
+        reason = tr("that is the right share in percent; give a fraction between 0 and 1")
     elif is_close(given, float(np.mean([min(1.0, s) for s in spans.values()])), rtol):
-        reason = "that is the mean of the factors; all six joints must fit at once, so multiply them"
+        reason = tr("that is the mean of the factors; all six joints must fit at once, so multiply them")
     else:
         missing = [n for n, s in spans.items() if s < 1 and is_close(given, truth / s, rtol)]
         halved = [n for n, s in spans.items() if s < 1 and is_close(given, truth / s * min(1.0, 2 * s), rtol)]
         if missing:
-            reason = (f"a joint is missing: the factor of {' or '.join(missing)}, "
-                      f"{min(1.0, spans[missing[0]]):.4g}, is left out; every limited joint counts")
+            reason = tr("a joint is missing: the factor of {joints}, {factor:.4g}, is left out; every limited joint "
+                        "counts", joints=tr(" or ").join(missing), factor=min(1.0, spans[missing[0]]))
         elif halved:
-            reason = f"the span of {' or '.join(halved)} was divided by 180° instead of by a full turn, 360°"
-    lines = [f"  WRONG: you said {given:g}" + (f": {reason}." if reason else "."), work]
+            reason = tr("the span of {joints} was divided by 180° instead of by a full turn, 360°",
+                        joints=tr(" or ").join(halved))
+    if reason:
+        said = tr("you said {given:g}: {reason}.", given=given, reason=reason)
+    else:
+        said = tr("you said {given:g}.", given=given)
+    lines = [mark(False, said), work]
     return Feedback(lines, False)

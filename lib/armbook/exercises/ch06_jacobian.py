@@ -19,9 +19,10 @@ import numpy as np
 from armbook._checks import finite_number, finite_vector, float_array
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback, compare_with
+from armbook.exercises import Feedback, compare_with, mark
 from armbook.fk import KinematicChain
 from armbook.jacobian import force_ellipsoid, joint_torques, manipulability, numeric_jacobian, task_rows
+from armbook.language import N_, tr
 from armbook.models import load_model
 
 #: The exercises' arm: the 3-link planar arm's tip in its "bent" keyframe, q = (0.4, -0.6, 0.3) rad.
@@ -73,34 +74,37 @@ def _diagnose_6_1(J: np.ndarray, J_true: np.ndarray) -> list[str]:
     q = exercise_6_1_q()
     close = lambda A, tol=1e-4: np.abs(J - A).max() < tol * max(1.0, np.abs(A).max())  # noqa: E731
     if close(J_true.T):
-        return ["this is the transpose: rows must be x, y, z and columns the joints j1, j2, j3"]
+        return [tr("this is the transpose: rows must be x, y, z and columns the joints j1, j2, j3")]
     if np.abs(J).max() > 100 * np.abs(J_true).max():
-        return [f"entries up to {np.abs(J).max():.3g} m/rad for an arm 0.9 m long: f(q) and f(q + ε e_k) come "
-                "from different states, e.g. f(q) was read before mj_forward (a stale position divided by a tiny ε)"]
+        return [tr("entries up to {largest:.3g} m/rad for an arm 0.9 m long: f(q) and f(q + ε e_k) come "
+                   "from different states, e.g. f(q) was read before mj_forward (a stale position divided by a tiny ε)",
+                   largest=np.abs(J).max())]
     zero_cols = [k + 1 for k in range(3) if np.abs(J[:, k]).max() < 1e-12]
     if len(zero_cols) == 3:
-        return ["every entry is 0: the perturbed positions were read without recomputing the kinematics "
-                "(call mujoco.mj_forward, or at least mj_kinematics, after each change of qpos)"]
+        return [tr("every entry is 0: the perturbed positions were read without recomputing the kinematics "
+                   "(call mujoco.mj_forward, or at least mj_kinematics, after each change of qpos)")]
     if zero_cols:
-        return [f"column(s) {zero_cols} are 0: the tip position for those joints was read before the "
-                "kinematics were recomputed (mj_forward after each qpos change)"]
+        return [tr("column(s) {columns} are 0: the tip position for those joints was read before the "
+                   "kinematics were recomputed (mj_forward after each qpos change)", columns=zero_cols)]
     if close(-J_true):
-        return ["every column has the wrong sign: a forward difference is (f(q + ε e_k) - f(q)) / ε, "
-                "not (f(q) - f(q + ε e_k)) / ε"]
+        return [tr("every column has the wrong sign: a forward difference is (f(q + ε e_k) - f(q)) / ε, "
+                   "not (f(q) - f(q + ε e_k)) / ε")]
     flipped = [k + 1 for k in range(3) if np.abs(J[:, k] + J_true[:, k]).max() < 1e-4 < np.abs(J_true[:, k]).max()]
     if flipped:
-        return [f"column(s) {flipped} have the wrong sign (check the order of the subtraction for those joints)"]
+        return [tr("column(s) {columns} have the wrong sign (check the order of the subtraction for those joints)",
+                   columns=flipped)]
     if close(J_true * math.pi / 180):
-        return ["the columns are π/180 times too small: you differentiated per degree; the Jacobian is per radian "
-                "(MuJoCo's qpos is in radians)"]
+        return [tr("the columns are π/180 times too small: you differentiated per degree; the Jacobian is per radian "
+                   "(MuJoCo's qpos is in radians)")]
     if close(J_true * 180 / math.pi):
-        return ["the columns are 180/π times too large: the step was added in radians but divided in degrees "
-                "(or the other way round)"]
-    for label, q_wrong in (("np.radians(q): you treated the radians as degrees", np.radians(q)),
-                           ("q = 0: the Jacobian is stale, taken before qpos was set (or without mj_forward after it)",
-                            np.zeros(3))):
+        return [tr("the columns are 180/π times too large: the step was added in radians but divided in degrees "
+                   "(or the other way round)")]
+    for reason, q_wrong in ((N_("this is the Jacobian at np.radians(q): you treated the radians as degrees"),
+                             np.radians(q)),
+                            (N_("this is the Jacobian at q = 0: the Jacobian is stale, taken before qpos was set "
+                                "(or without mj_forward after it)"), np.zeros(3))):
         if close(exercise_6_1_reference(q_wrong)):
-            return [f"this is the Jacobian at {label}"]
+            return [tr(reason)]
     error = np.abs(J - J_true).max()
     best = None
     for method in ("forward", "central"):
@@ -110,9 +114,13 @@ def _diagnose_6_1(J: np.ndarray, J_true: np.ndarray) -> list[str]:
                 best = (method, eps, d)
     if best is not None:
         method, eps, _ = best
-        return [f"the error looks like the truncation error of a {method} difference with a step of about "
-                f"{eps:.0e}: that error shrinks like ε{'²' if method == 'central' else ''}, so use a smaller step "
-                "(about 1e-6 for a forward difference)"]
+        if method == "central":
+            return [tr("the error looks like the truncation error of a central difference with a step of about "
+                       "{eps:.0e}: that error shrinks like ε², so use a smaller step "
+                       "(about 1e-6 for a forward difference)", eps=eps)]
+        return [tr("the error looks like the truncation error of a forward difference with a step of about "
+                   "{eps:.0e}: that error shrinks like ε, so use a smaller step "
+                   "(about 1e-6 for a forward difference)", eps=eps)]
     return []
 
 
@@ -131,27 +139,28 @@ def check_exercise_6_1(J_reader) -> Feedback:
     note = []
     if J.shape == (6, 3):
         J = J[:3]
-        note = ["  note: you passed a 6x3 [J_pos; J_rot]; only the top three (position) rows are checked"]
+        note = ["  " + tr("note: you passed a 6x3 [J_pos; J_rot]; only the top three (position) rows are checked")]
     if J.shape != (3, 3):
-        hint = {(2, 3): "you kept only two rows (x, z?); the exercise asks for all three rows x, y, z (y is 0)",
-                (3,): "that is one column; stack one column per joint into a (3, 3) matrix",
-                (3, 1): "that is one column; stack one column per joint into a (3, 3) matrix"}.get(
-            J.shape, "expected (3, 3): 3 rows (x, y, z) by 3 columns (j1, j2, j3)")
+        one_column = N_("that is one column; stack one column per joint into a (3, 3) matrix")
+        hint = tr({(2, 3): N_("you kept only two rows (x, z?); the exercise asks for all three rows x, y, z (y is 0)"),
+                   (3,): one_column, (3, 1): one_column}.get(
+            J.shape, N_("expected (3, 3): 3 rows (x, y, z) by 3 columns (j1, j2, j3)")))
         if J.ndim == 2 and J.shape[0] == 3 and J.shape[1] > 3:
-            hint = (f"(3, {J.shape[1]}) has more columns than the arm has joints: pick the joints' columns "
-                    "(by dof address), don't pass every dof")
-        return Feedback([f"  WRONG: shape {J.shape}: {hint}"], False)
+            hint = tr("(3, {n}) has more columns than the arm has joints: pick the joints' columns "
+                      "(by dof address), don't pass every dof", n=J.shape[1])
+        return Feedback([mark(False, tr("shape {shape}: {hint}", shape=J.shape, hint=hint))], False)
     if not np.all(np.isfinite(J)):
-        return Feedback(["  WRONG: your matrix contains NaN or inf (a division by a zero step?)"], False)
+        return Feedback([mark(False, tr("your matrix contains NaN or inf (a division by a zero step?)"))], False)
     error = float(np.abs(J - J_true).max())
     tol = EXERCISE_6_1_TOLERANCE
     if error <= tol:
-        return Feedback([*note, f"  right: largest difference from mj_jacSite {error:.1e} m/rad (tolerance {tol:.0e})"],
-                        True)
-    lines = [*note, f"  WRONG: largest difference from mj_jacSite {error:.2g} m/rad (tolerance {tol:.0e})"]
+        return Feedback([*note, mark(True, tr("largest difference from mj_jacSite {error:.1e} m/rad (tolerance {tol:.0e})",
+                                              error=error, tol=tol))], True)
+    lines = [*note, mark(False, tr("largest difference from mj_jacSite {error:.2g} m/rad (tolerance {tol:.0e})",
+                                   error=error, tol=tol))]
     reasons = _diagnose_6_1(J, J_true)
-    lines += [f"  likely cause: {r}" for r in reasons] or [
-        "  no common mistake matches; compare column by column with the analytic Jacobian"]
+    lines += ["  " + tr("likely cause: {reason}", reason=r) for r in reasons] or [
+        "  " + tr("no common mistake matches; compare column by column with the analytic Jacobian")]
     return Feedback(lines, False)
 
 
@@ -164,11 +173,15 @@ def _verdict(name: str, given: np.ndarray, truth: np.ndarray, unit: str, slips: 
     fmt = lambda v: (f"{float(np.ravel(v)[0]):.4g}" if np.size(v) == 1  # noqa: E731
                      else np.array2string(np.asarray(v), precision=4, suppress_small=True))
     if np.linalg.norm(given - truth) <= RTOL * scale:
-        return f"  right: {name} = {fmt(given)} {unit}", True
+        return mark(True, f"{name} = {fmt(given)} {unit}"), True
     why = next((text for text, wrong in slips.items()
                 if np.linalg.norm(given - wrong) <= RTOL * max(float(np.linalg.norm(wrong)), 1e-12)), None)
-    return (f"  WRONG: {name} = {fmt(given)} {unit}, expected {fmt(truth)} {unit}; "
-            + (f"it matches a common slip: {why}" if why else "it matches none of the usual slips")), False
+    values = dict(name=name, given=fmt(given), expected=fmt(truth), unit=unit)
+    if why:
+        return mark(False, tr("{name} = {given} {unit}, expected {expected} {unit}; it matches a common slip: {why}",
+                              why=why, **values)), False
+    return mark(False, tr("{name} = {given} {unit}, expected {expected} {unit}; it matches none of the usual slips",
+                          **values)), False
 
 
 def exercise_6_2_answer() -> np.ndarray:
@@ -182,16 +195,19 @@ def check_exercise_6_2(v_tip) -> Feedback:
     J, rates = exercise_6_1_reference(), np.array(EXERCISE_6_2["rates_deg_s"])
     truth, r = exercise_6_2_answer(), np.radians(rates)
     slips = {
-        "the rates went in as degrees per second; a column of J is m/s per rad/s, so convert with np.radians": J @ rates,
-        "that is Jᵀ q̇: the velocity is J q̇, a sum of columns (column k times the rate of joint k)": J.T @ r,
-        "j3's rate has lost its minus sign (it turns at -45 °/s)": J @ (r * [1, 1, -1]),
-        "only j2 is counted: every moving joint adds its column (j3 moves too)": J[:, 1] * r[1],
-        "only j3 is counted: every moving joint adds its column (j2 moves too)": J[:, 2] * r[2],
-        "the columns are shifted by one: column 0 belongs to j1, so j2 is J[:, 1] and j3 is J[:, 2]": J[:, :2] @ r[1:],
-        "that is mm/s; the exercise asks for m/s": 1000 * truth,
+        tr("the rates went in as degrees per second; a column of J is m/s per rad/s, so convert with np.radians"):
+            J @ rates,
+        tr("that is Jᵀ q̇: the velocity is J q̇, a sum of columns (column k times the rate of joint k)"): J.T @ r,
+        tr("j3's rate has lost its minus sign (it turns at -45 °/s)"): J @ (r * [1, 1, -1]),
+        tr("only j2 is counted: every moving joint adds its column (j3 moves too)"): J[:, 1] * r[1],
+        tr("only j3 is counted: every moving joint adds its column (j2 moves too)"): J[:, 2] * r[2],
+        tr("the columns are shifted by one: column 0 belongs to j1, so j2 is J[:, 1] and j3 is J[:, 2]"):
+            J[:, :2] @ r[1:],
+        tr("that is mm/s; the exercise asks for m/s"): 1000 * truth,
     }
     line, ok = _verdict("v_tip", given, truth, "m/s", slips)
-    work = f"  v = J_pos q̇ = {np.radians(20):.4f} J[:, 1] - {np.radians(45):.4f} J[:, 2] (rad/s, columns j2, j3)"
+    work = "  " + tr("v = J_pos q̇ = {rate2:.4f} J[:, 1] - {rate3:.4f} J[:, 2] (rad/s, columns j2, j3)",
+                     rate2=np.radians(20), rate3=np.radians(45))
     return Feedback([line, work], ok)
 
 
@@ -206,14 +222,15 @@ def check_exercise_6_3(tau) -> Feedback:
     J, F = exercise_6_1_reference(), np.array(EXERCISE_6_3["F"])
     truth = exercise_6_3_answer()
     slips = {
-        "that is J F; forces go through the transpose, τ = Jᵀ F (by virtual work, τᵀ Δq = Fᵀ J Δq)": J @ F,
-        "the signs are all flipped: that is the torque for the force the surroundings apply to the tip, -F": -truth,
-        "that is pinv(J) F, the joint motion for a tip motion F; torques for a force are Jᵀ F": np.linalg.pinv(J) @ F,
-        "the z-force went into the y entry: F = (x, y, z) = (15, 0, -20), y is the 0": J.T @ F[[0, 2, 1]],
-        "that used a Jacobian per degree (J π/180); torques per radian are in N·m": truth * math.pi / 180,
+        tr("that is J F; forces go through the transpose, τ = Jᵀ F (by virtual work, τᵀ Δq = Fᵀ J Δq)"): J @ F,
+        tr("the signs are all flipped: that is the torque for the force the surroundings apply to the tip, -F"): -truth,
+        tr("that is pinv(J) F, the joint motion for a tip motion F; torques for a force are Jᵀ F"):
+            np.linalg.pinv(J) @ F,
+        tr("the z-force went into the y entry: F = (x, y, z) = (15, 0, -20), y is the 0"): J.T @ F[[0, 2, 1]],
+        tr("that used a Jacobian per degree (J π/180); torques per radian are in N·m"): truth * math.pi / 180,
     }
     line, ok = _verdict("tau", given, truth, "N·m", slips)
-    return Feedback([line, "  τ_k = column k of J_pos · F: the force times the lever arm of joint k"], ok)
+    return Feedback([line, "  " + tr("τ_k = column k of J_pos · F: the force times the lever arm of joint k")], ok)
 
 
 def exercise_6_4_answer() -> tuple[np.ndarray, float]:
@@ -243,9 +260,12 @@ def check_exercise_6_4(weak_dir, F_max) -> Feedback:
         ok = False
         v2 = Vt[1]
         is_v = min(np.linalg.norm(d - v2), np.linalg.norm(d + v2)) < 1e-2
-        lines.append("  WRONG: weak_dir has a y entry, but the tip moves in the XZ plane"
-                     + ("; it is the right singular vector v_2, a joint motion (rad), not a tip direction: "
-                        "take the column u_2 of U" if is_v else ""))
+        if is_v:
+            lines.append(mark(False, tr("weak_dir has a y entry, but the tip moves in the XZ plane; it is the right "
+                                        "singular vector v_2, a joint motion (rad), not a tip direction: "
+                                        "take the column u_2 of U")))
+        else:
+            lines.append(mark(False, tr("weak_dir has a y entry, but the tip moves in the XZ plane")))
         d = d[[0, 2]]
     elif d.size == 3:
         d = d[[0, 2]]
@@ -256,23 +276,26 @@ def check_exercise_6_4(weak_dir, F_max) -> Feedback:
         if cos_to(u2) > 1 - DIRECTION_TOL:
             if abs(norm - 1) > RTOL:
                 ok = False
-                lines.append(f"  WRONG: weak_dir points the right way but has length {norm:.4g}: give a unit vector")
+                lines.append(mark(False, tr("weak_dir points the right way but has length {length:.4g}: "
+                                            "give a unit vector", length=norm)))
             else:
-                lines.append(f"  right: weak_dir = ±({u2[0]:.4f}, {u2[1]:.4f}), the short axis u_2 of the ellipse")
+                lines.append(mark(True, tr("weak_dir = ±({x:.4f}, {z:.4f}), the short axis u_2 of the ellipse",
+                                           x=u2[0], z=u2[1])))
         else:
             ok = False
             if cos_to(shortest) > 1 - DIRECTION_TOL:
-                why = ("that is the direction of the shortest column (j3's): columns combine, so the weakest "
-                       "direction is the short axis of the ellipse, u_2 of the SVD, not any single column")
+                why = tr("that is the direction of the shortest column (j3's): columns combine, so the weakest "
+                         "direction is the short axis of the ellipse, u_2 of the SVD, not any single column")
             elif cos_to(m.U[:, 0]) > 1 - DIRECTION_TOL:
-                why = "that is u_1, the long axis: the direction the tip moves fastest"
+                why = tr("that is u_1, the long axis: the direction the tip moves fastest")
             else:
-                why = f"the angle to u_2 is {math.degrees(math.acos(min(cos_to(u2), 1.0))):.1f}°"
-            lines.append(f"  WRONG: weak_dir = {np.round(d, 4)}, expected ±({u2[0]:.4f}, {u2[1]:.4f}); {why}")
-    slips = {"that is σ_2 itself, the speed along u_2 (m/s per rad/s); the force axes are the inverse, 1/σ_2":
+                why = tr("the angle to u_2 is {angle:.1f}°", angle=math.degrees(math.acos(min(cos_to(u2), 1.0))))
+            lines.append(mark(False, tr("weak_dir = {given}, expected ±({x:.4f}, {z:.4f}); {why}",
+                                        given=np.round(d, 4), x=u2[0], z=u2[1], why=why)))
+    slips = {tr("that is σ_2 itself, the speed along u_2 (m/s per rad/s); the force axes are the inverse, 1/σ_2"):
              np.array([m.sigma[1]]),
-             "that is 1/σ_1, the force along the long axis u_1": np.array([1 / m.sigma[0]]),
-             "that is σ_1": np.array([m.sigma[0]])}
+             tr("that is 1/σ_1, the force along the long axis u_1"): np.array([1 / m.sigma[0]]),
+             tr("that is σ_1"): np.array([m.sigma[0]])}
     line, good = _verdict("F_max", np.array([F_max]), np.array([F_true]), "N", slips)
     lines.append(line)
     return Feedback(lines, ok and good)
@@ -304,7 +327,7 @@ def numeric_jacobian_cases(n: int = COMPARE_CASES, seed: int = 6) -> list[tuple]
 
 def _describe(args: tuple) -> str:
     name = next(n for n, (_, f) in _tip_functions().items() if f is args[0])
-    return f"{name} at q = {np.array2string(args[1], precision=3)} rad (ε = {args[2]:g})"
+    return tr("{name} at q = {q} rad (ε = {eps:g})", name=name, q=np.array2string(args[1], precision=3), eps=args[2])
 
 
 def compare_numeric_jacobian(my_jacobian) -> Feedback:
@@ -316,4 +339,4 @@ def compare_numeric_jacobian(my_jacobian) -> Feedback:
     if not callable(my_jacobian):
         raise InputTypeError(f"my_jacobian must be a function (f, q, eps) -> J, got {type(my_jacobian).__name__}")
     return compare_with(my_jacobian, lambda f, q, eps: numeric_jacobian(f, q, eps, "central"),
-                        numeric_jacobian_cases(), "the central-difference J_pos (m/rad)", _describe)
+                        numeric_jacobian_cases(), tr("the central-difference J_pos (m/rad)"), _describe)

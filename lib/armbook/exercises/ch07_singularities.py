@@ -16,7 +16,8 @@ import numpy as np
 from armbook._checks import callable_, finite_number, finite_vector
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback, compare_with, is_close
+from armbook.exercises import Feedback, compare_with, is_close, mark
+from armbook.language import N_, tr
 from armbook.models import load
 from armbook.singularity import adaptive_damping, adaptive_dls_step, dls_step, pinv_step, sigma_min, singular_values
 from armbook.so3 import wrap_angle
@@ -42,12 +43,15 @@ def _verdict(lines: list[str], name: str, value: float, truth: float, unit: str,
              hints: list[tuple[float, str]]) -> bool:
     """Append a right/WRONG line for one number; a WRONG line names the first hint whose value it matches."""
     if is_close(value, truth, rtol):
-        lines.append(f"  right: {name} = {value:.4g} {unit} (reference {truth:.4g} {unit})")
+        lines.append(mark(True, tr("{name} = {value:.4g} {unit} (reference {truth:.4g} {unit})",
+                                   name=name, value=value, unit=unit, truth=truth)))
         return True
     why = next((text for target, text in hints if (target == 0 and abs(value) < 1e-9) or
                 (target != 0 and is_close(value, target, rtol))), None)
-    lines.append(f"  WRONG: {name} = {value:.4g} {unit}, expected {truth:.4g} {unit} within {rtol:.0%}"
-                 + (f"; {why}" if why else ""))
+    values = dict(name=name, value=value, unit=unit, truth=truth, rtol=rtol, why=why)
+    lines.append(mark(False, tr("{name} = {value:.4g} {unit}, expected {truth:.4g} {unit} within {rtol:.0%}; {why}",
+                                **values) if why else
+                      tr("{name} = {value:.4g} {unit}, expected {truth:.4g} {unit} within {rtol:.0%}", **values)))
     return False
 
 
@@ -83,17 +87,17 @@ def check_exercise_7_1(sigma_min: float, dq_pinv: float, dq_dls: float) -> Feedb
     given = {k: _number(k, v) for k, v in (("sigma_min", sigma_min), ("dq_pinv", dq_pinv), ("dq_dls", dq_dls))}
     ref, rtol, lines = exercise_7_1_answers(), EXERCISE_7_1["rtol"], []
     ok = _verdict(lines, "sigma_min", given["sigma_min"], ref["sigma_min"], "m/rad", rtol, [
-        (0, "that is σ_3 of the 3x3 J_pos, which is 0 in every pose because the y-row is zero by construction; "
-            "take the smallest singular value of the XZ rows (σ_2 of the 3x3)"),
-        (ref["sigma_1"], "that is the largest singular value σ_1, not the smallest")])
+        (0, tr("that is σ_3 of the 3x3 J_pos, which is 0 in every pose because the y-row is zero by construction; "
+               "take the smallest singular value of the XZ rows (σ_2 of the 3x3)")),
+        (ref["sigma_1"], tr("that is the largest singular value σ_1, not the smallest"))])
     ok &= _verdict(lines, "dq_pinv", given["dq_pinv"], ref["dq_pinv"], "rad", rtol, [
-        (ref["dq_pinv_deg"], "that is the right step in degrees; the question asks for radians"),
-        (ref["dq_dls"], "that is the DLS step; pinv has no damping"),
-        (0, "np.linalg.pinv returns 0 only when σ falls below its rcond cut-off: at ε = 0.005 it does not")])
+        (ref["dq_pinv_deg"], tr("that is the right step in degrees; the question asks for radians")),
+        (ref["dq_dls"], tr("that is the DLS step; pinv has no damping")),
+        (0, tr("np.linalg.pinv returns 0 only when σ falls below its rcond cut-off: at ε = 0.005 it does not"))])
     ok &= _verdict(lines, "dq_dls", given["dq_dls"], ref["dq_dls"], "rad", rtol, [
-        (ref["dls_lambda_not_squared"], "you added λ·I instead of λ²·I to J Jᵀ"),
-        (ref["dq_pinv"], "that is the undamped (pinv) step: the + λ² I term is missing"),
-        (ref["dq_dls_deg"], "that is the right step in degrees; the question asks for radians")])
+        (ref["dls_lambda_not_squared"], tr("you added λ·I instead of λ²·I to J Jᵀ")),
+        (ref["dq_pinv"], tr("that is the undamped (pinv) step: the + λ² I term is missing")),
+        (ref["dq_dls_deg"], tr("that is the right step in degrees; the question asks for radians"))])
     return Feedback(lines, ok)
 
 
@@ -109,21 +113,26 @@ def check_exercise_7_2(lam: float) -> Feedback:
     dx, cap_deg, rtol = EXERCISE_7_2["dx"], EXERCISE_7_2["cap_deg"], EXERCISE_7_2["rtol"]
     cap = math.radians(cap_deg)
     truth = dx / (2 * cap)
-    lines = [f"  the DLS step peaks at σ = λ with |Δx|/(2λ); it must be at most {cap_deg:g}° = {cap:.5f} rad"]
+    lines = ["  " + tr("the DLS step peaks at σ = λ with |Δx|/(2λ); it must be at most {cap_deg:g}° = {cap:.5f} rad",
+                       cap_deg=cap_deg, cap=cap)]
     if _verdict(lines, "lam", lam, truth, "m/rad", rtol, [
-            (dx / (2 * cap_deg), f"that uses the cap in degrees ({cap_deg:g}); the gain σ/(σ²+λ²) gives radians"),
-            (dx / cap, "the factor 2 is missing: the peak of σ/(σ²+λ²) is 1/(2λ), so that λ caps at half the limit"),
-            (truth**2, "that is λ², not λ"),
-            (math.sqrt(dx / (2 * cap)), "the peak step is |Δx|/(2λ), not |Δx|/(2λ²)"),
-            (2 * cap / dx, "that is 1/λ: the formula is upside down")]):
+            (dx / (2 * cap_deg), tr("that uses the cap in degrees ({cap_deg:g}); the gain σ/(σ²+λ²) gives radians",
+                                    cap_deg=cap_deg)),
+            (dx / cap, tr("the factor 2 is missing: the peak of σ/(σ²+λ²) is 1/(2λ), so that λ caps at half the limit")),
+            (truth**2, tr("that is λ², not λ")),
+            (math.sqrt(dx / (2 * cap)), tr("the peak step is |Δx|/(2λ), not |Δx|/(2λ²)")),
+            (2 * cap / dx, tr("that is 1/λ: the formula is upside down"))]):
         return Feedback(lines, True)
     if lam > 0:
         peak = dx / (2 * lam)
-        side = ("above the cap: too little damping" if peak > cap else
-                "below the cap, which is safe, but more damping than needed: the question asks for the smallest λ")
-        lines.append(f"  with your λ the largest step is |Δx|/(2λ) = {peak:.4g} rad = {math.degrees(peak):.3g}°, {side}")
+        values = dict(peak=peak, peak_deg=math.degrees(peak))
+        lines.append("  " + (tr("with your λ the largest step is |Δx|/(2λ) = {peak:.4g} rad = {peak_deg:.3g}°, "
+                                "above the cap: too little damping", **values) if peak > cap else
+                             tr("with your λ the largest step is |Δx|/(2λ) = {peak:.4g} rad = {peak_deg:.3g}°, "
+                                "below the cap, which is safe, but more damping than needed: the question asks for "
+                                "the smallest λ", **values)))
     else:
-        lines.append("  λ must be > 0: without damping there is no cap at all")
+        lines.append("  " + tr("λ must be > 0: without damping there is no cap at all"))
     return Feedback(lines, False)
 
 
@@ -149,21 +158,21 @@ def check_exercise_7_3(lam: float, dq: float) -> Feedback:
     """Check λ (m/rad) from the adaptive rule and the size ‖Δq‖ (rad) of the step it gives (1 %)."""
     lam, dq = _number("lam", lam), _number("dq", dq)
     ref, rtol = exercise_7_3_answers(), EXERCISE_7_3["rtol"]
-    lines = [f"  at ε = {EXERCISE_7_3['eps']:g} rad the in-plane σ_min is {ref['sigma_min']:.5f} m/rad, "
-             f"below σ₀ = {EXERCISE_7_3['threshold']:g} m/rad"]
+    lines = ["  " + tr("at ε = {eps:g} rad the in-plane σ_min is {sigma_min:.5f} m/rad, below σ₀ = {threshold:g} m/rad",
+                       eps=EXERCISE_7_3["eps"], sigma_min=ref["sigma_min"], threshold=EXERCISE_7_3["threshold"])]
     ok = _verdict(lines, "lam", lam, ref["lam"], "m/rad", rtol, [
-        (ref["lam_squared"], "that is λ²: the rule gives λ², take the square root"),
-        (ref["lam_no_sqrt"], "that is λ_max (1 - (σ/σ₀)²): the rule is for λ², so λ = λ_max sqrt(1 - (σ/σ₀)²)"),
-        (ref["lam_not_squared_ratio"], "the ratio σ_min/σ₀ is squared in the rule"),
-        (ref["lam_max"], "that is λ_max, the damping at σ_min = 0 (or σ_3 = 0 of the 3x3 J_pos was used as σ_min)"),
-        (0, "λ = 0 only for σ_min >= σ₀; here σ_min is below σ₀")])
+        (ref["lam_squared"], tr("that is λ²: the rule gives λ², take the square root")),
+        (ref["lam_no_sqrt"], tr("that is λ_max (1 - (σ/σ₀)²): the rule is for λ², so λ = λ_max sqrt(1 - (σ/σ₀)²)")),
+        (ref["lam_not_squared_ratio"], tr("the ratio σ_min/σ₀ is squared in the rule")),
+        (ref["lam_max"], tr("that is λ_max, the damping at σ_min = 0 (or σ_3 = 0 of the 3x3 J_pos was used as σ_min)")),
+        (0, tr("λ = 0 only for σ_min >= σ₀; here σ_min is below σ₀"))])
     consistent = lam > 0 and not ok and is_close(dq, _dls_norm(lam), rtol)
     ok &= _verdict(lines, "dq", dq, ref["dq"], "rad", rtol, [
-        (ref["dq_deg"], "that is the right step in degrees; the question asks for radians"),
-        (ref["dq_fixed"], "that is the DLS step with the fixed λ_max, not with the adaptive λ"),
-        (ref["dq_pinv"], "that is the pinv step (λ = 0)")])
+        (ref["dq_deg"], tr("that is the right step in degrees; the question asks for radians")),
+        (ref["dq_fixed"], tr("that is the DLS step with the fixed λ_max, not with the adaptive λ")),
+        (ref["dq_pinv"], tr("that is the pinv step (λ = 0)"))])
     if consistent:
-        lines.append("  your ‖Δq‖ is the DLS step for your λ: fix λ and the step follows")
+        lines.append("  " + tr("your ‖Δq‖ is the DLS step for your λ: fix λ and the step follows"))
     return Feedback(lines, ok)
 
 
@@ -201,15 +210,15 @@ def pose_facts(q) -> dict[str, float]:
             "j3_from_outstretched": abs(wrap_angle(q[2] - g.j3_outstretched))}
 
 
-WHY = {"boundary": "J3 = {j3:.2f}° puts the forearm in line with the upper arm (outstretched)",
-       "wrist": "J5 = 0, so the J4 and J6 axes coincide",
-       "shoulder": "the wrist centre is on the J1 axis ({off:.1e} m from it)",
-       "none": "σ_min = {s:.3f} is not small: nothing lines up"}
-TRAPS = {("none", "boundary"): "J3 = 0 is not outstretched for arm6: its elbow offset puts the forearm in line "
-                               "at J3 = {out:.2f}°",
-         ("none", "wrist"): "the wrist singularity is J5 = 0; J4 = 0 or J6 = 0 is an ordinary pose",
-         ("none", "shoulder"): "J1 = 0 says nothing; the shoulder singularity is the wrist centre on the J1 axis, "
-                               "here {off:.3f} m from it"}
+WHY = {"boundary": N_("J3 = {j3:.2f}° puts the forearm in line with the upper arm (outstretched)"),
+       "wrist": N_("J5 = 0, so the J4 and J6 axes coincide"),
+       "shoulder": N_("the wrist centre is on the J1 axis ({off:.1e} m from it)"),
+       "none": N_("σ_min = {s:.3f} is not small: nothing lines up")}
+TRAPS = {("none", "boundary"): N_("J3 = 0 is not outstretched for arm6: its elbow offset puts the forearm in line "
+                                  "at J3 = {out:.2f}°"),
+         ("none", "wrist"): N_("the wrist singularity is J5 = 0; J4 = 0 or J6 = 0 is an ordinary pose"),
+         ("none", "shoulder"): N_("J1 = 0 says nothing; the shoulder singularity is the wrist centre on the J1 axis, "
+                                  "here {off:.3f} m from it")}
 
 
 def check_exercise_7_4(kinds) -> Feedback:
@@ -225,14 +234,18 @@ def check_exercise_7_4(kinds) -> Feedback:
     for i, ((q, truth), given) in enumerate(zip(poses, kinds), 1):
         f = pose_facts(q)
         facts = dict(j3=math.degrees(q[2]), off=f["wc_off_axis"], s=f["sigma_min"], out=out)
+        names = dict(i=i, truth=truth, given=given, sigma=f["sigma_min"])  # kinds as the reader types them
         if given == truth:
-            lines.append(f"  right: pose {i} is {truth}: {WHY[truth].format(**facts)}")
+            lines.append(mark(True, tr("pose {i} is {truth}: {why}", why=tr(WHY[truth], **facts), **names)))
             continue
         ok = False
-        trap = TRAPS.get((truth, given), "")
-        detail = f"σ_min = {f['sigma_min']:.1e}: " + (WHY[truth].format(**facts) if truth != "none" else
-                                                     f"not singular; {trap.format(**facts)}")
-        lines.append(f"  WRONG: pose {i} is {truth}, not {given}; {detail}")
+        if truth != "none":
+            text = tr("pose {i} is {truth}, not {given}; σ_min = {sigma:.1e}: {why}", why=tr(WHY[truth], **facts),
+                      **names)
+        else:
+            text = tr("pose {i} is {truth}, not {given}; σ_min = {sigma:.1e}: not singular; {trap}",
+                      trap=tr(TRAPS.get((truth, given), ""), **facts) if (truth, given) in TRAPS else "", **names)
+        lines.append(mark(False, text))
     return Feedback(lines, ok)
 
 
@@ -259,12 +272,13 @@ def step_cases(n_random: int = 120, seed: int = 7) -> list[tuple]:
         s = np.linalg.svd(J, compute_uv=False)
         u = rng.standard_normal(m)
         cases.append((J, 0.1 * s[-1] * u / np.linalg.norm(u), float(rng.choice([0.01, 0.02, 0.05])),
-                      f"random {m}x{n} J, σ from {s[0]:.3g} to {s[-1]:.2g} m/rad"))
+                      tr("random {m}x{n} J, σ from {top:.3g} to {bottom:.2g} m/rad", m=m, n=n, top=s[0], bottom=s[-1])))
     model, data = load("planar_3link")
     for eps in np.geomspace(1.0, 1e-3, 20):
         J, _ = planar_jacobian(model, data, near_straight_q(eps))
         s = float(singular_values(J)[-1])
-        cases.append((J, np.array([0.0, 0.1 * s]), SWEEP_LAMBDA, f"the 3-link arm at ε = {eps:.3g} rad (σ_min = {s:.2g} m/rad)"))
+        cases.append((J, np.array([0.0, 0.1 * s]), SWEEP_LAMBDA,
+                      tr("the 3-link arm at ε = {eps:.3g} rad (σ_min = {s:.2g} m/rad)", eps=eps, s=s)))
     return cases
 
 
@@ -276,7 +290,7 @@ def compare_steps(my_pinv_step, my_dls_step, cases: list[tuple] | None = None) -
     cases = step_cases() if cases is None else cases
     what = lambda c: f"{c[3]}, |Δx| = {np.linalg.norm(c[1]):.2g} m, λ = {c[2]:g}"  # noqa: E731
     pinv = compare_with(lambda J, dx, lam, label: my_pinv_step(J, dx), lambda J, dx, lam, label: pinv_step(J, dx),
-                        cases, "the pinv step Δq (rad)", what)
+                        cases, tr("the pinv step Δq (rad)"), what)
     dls = compare_with(lambda J, dx, lam, label: my_dls_step(J, dx, lam), lambda J, dx, lam, label: dls_step(J, dx, lam),
-                       cases, "the DLS step Δq (rad)", what)
+                       cases, tr("the DLS step Δq (rad)"), what)
     return Feedback(pinv.lines + dls.lines, pinv.all_correct and dls.all_correct)

@@ -19,11 +19,12 @@ import numpy as np
 from armbook._checks import callable_, finite_vector, whole_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback, compare_with
+from armbook.exercises import Feedback, compare_with, mark
 from armbook.fk import KinematicChain
 from armbook.ik import IKSolver
 from armbook.ik_analytic import SphericalWristIK
 from armbook.ik_choice import select_solution
+from armbook.language import tr
 from armbook.models import load
 
 
@@ -81,23 +82,31 @@ def compare_ik_loop(my_ik: Callable, n: int = 60) -> Feedback:
         return out[0]
 
     by_case = {id(p): r for (p, _), r in zip(cases, library)}
-    feedback = compare_with(mine, lambda p, q0: by_case[id(p)].q, cases, "the returned q (rad)",
-                            lambda c: f"the target {np.round(c[0], 3)} m from q0 = {np.round(c[1], 2)} rad")
+    feedback = compare_with(mine, lambda p, q0: by_case[id(p)].q, cases, tr("the returned q (rad)"),
+                            lambda c: tr("the target {p} m from q0 = {q0} rad", p=np.round(c[0], 3), q0=np.round(c[1], 2)))
     done = [(run, r) for run, r in zip(mine_runs, library) if run is not None]
     converged = sum(run[0] for run, _ in done)
     iterations_differ = [(run[1], r.iterations) for run, r in done if run[1] != r.iterations]
     lines = list(feedback.lines)
-    lines.append(f"  your loop converged on {converged} of {len(cases)} targets, the library's on all {len(cases)}"
-                 + (" (each target was picked so that the library reaches it)." if converged < len(cases) else "."))
+    if converged < len(cases):
+        lines.append("  " + tr("your loop converged on {converged} of {n} targets, the library's on all {n} (each target "
+                               "was picked so that the library reaches it).", converged=converged, n=len(cases)))
+    else:
+        lines.append("  " + tr("your loop converged on {converged} of {n} targets, the library's on all {n}.",
+                               converged=converged, n=len(cases)))
     if iterations_differ:
         mine_k, lib_k = iterations_differ[0]
-        why = (": the answers agree, so the counting differs (return the number of steps taken, k, not the "
-               "number of FK evaluations)" if feedback.all_correct else "")
-        lines.append(f"  WRONG: the iteration counts differ on {len(iterations_differ)} targets (the first: yours "
-                     f"{mine_k}, the library's {lib_k}){why}.")
+        if feedback.all_correct:
+            text = tr("the iteration counts differ on {count} targets (the first: yours {mine}, the library's "
+                      "{library}): the answers agree, so the counting differs (return the number of steps taken, k, "
+                      "not the number of FK evaluations).", count=len(iterations_differ), mine=mine_k, library=lib_k)
+        else:
+            text = tr("the iteration counts differ on {count} targets (the first: yours {mine}, the library's "
+                      "{library}).", count=len(iterations_differ), mine=mine_k, library=lib_k)
+        lines.append(mark(False, text))
     else:
-        lines.append(f"  the iteration counts agree on all {len(done)} targets that ran "
-                     f"(median {np.median([r.iterations for r in library]):.0f} iterations).")
+        lines.append("  " + tr("the iteration counts agree on all {n} targets that ran (median {median:.0f} iterations).",
+                               n=len(done), median=np.median([r.iterations for r in library])))
     ok = feedback.all_correct and converged == len(cases) and not iterations_differ
     return Feedback(lines, ok)
 
@@ -117,7 +126,7 @@ def compare_wrist_centre(my_wrist_centre: Callable, n: int = 200) -> Feedback:
     callable_("my_wrist_centre", my_wrist_centre)
     analytic = _arm6()[3]
     return compare_with(my_wrist_centre, analytic.wrist_centre, [(T,) for T in analytic_cases(n)],
-                        "the wrist centre (m)", lambda c: f"the TCP at {np.round(c[0][:3, 3], 3)} m")
+                        tr("the wrist centre (m)"), lambda c: tr("the TCP at {p} m", p=np.round(c[0][:3, 3], 3)))
 
 
 def wrist_centre_j1(T_world_tcp) -> np.ndarray:
@@ -142,8 +151,8 @@ def compare_arm_angles(my_arm_angles: Callable, n: int = 200) -> Feedback:
         return _wrap(got) if got.shape == (4, 3) else got
 
     cases = [(wrist_centre_j1(T),) for T in analytic_cases(n)]
-    return compare_with(mine, library, cases, "(q1, q2, q3) of the four arm branches (rad, mod 2π)",
-                        lambda c: f"the wrist centre {np.round(c[0], 3)} m (J1 frame)")
+    return compare_with(mine, library, cases, tr("(q1, q2, q3) of the four arm branches (rad, mod 2π)"),
+                        lambda c: tr("the wrist centre {p} m (J1 frame)", p=np.round(c[0], 3)))
 
 
 # --- exercise 8.1: what the reach bound proves ------------------------------------------------------
@@ -174,24 +183,33 @@ def check_exercise_8_1(answers: Sequence[bool]) -> Feedback:
     lines = []
     for p, a, t in zip(targets, given, truth):
         d = reach.distance(p)
-        verdict = (f"{d:.3f} m from the shoulder > {reach.radius:.4f} m: no configuration gets there" if t else
-                   f"{d:.3f} m from the shoulder <= {reach.radius:.4f} m: inside the bound, which proves nothing")
-        lines.append(f"  {'right' if a == t else 'WRONG'}: {p} you said {'unreachable' if a else 'not proved'}; {verdict}")
+        if t:
+            verdict = tr("{d:.3f} m from the shoulder > {radius:.4f} m: no configuration gets there", d=d, radius=reach.radius)
+        else:
+            verdict = tr("{d:.3f} m from the shoulder <= {radius:.4f} m: inside the bound, which proves nothing",
+                         d=d, radius=reach.radius)
+        said = (tr("{p} you said unreachable; {verdict}", p=p, verdict=verdict) if a
+                else tr("{p} you said not proved; {verdict}", p=p, verdict=verdict))
+        lines.append(mark(a == t, said))
     if given == truth:
         return Feedback(lines, True)
-    slips = {
-        "distances measured from the world origin (the base plate), not from the shoulder: the bound is a "
-        f"sphere about the J2 axis, {reach.p_world[2]:.2f} m above the base": _beyond(np.zeros(3), reach.radius),
-        f"a reach of a + b = {upper_arm_forearm:.4f} m: the tool's {reach.lengths[-1]:.3f} m from the wrist "
-        "centre to the TCP belongs to the reach as well": _beyond(reach.p_world, upper_arm_forearm),
-        f"distances from the world origin with a reach of a + b = {upper_arm_forearm:.4f} m: two slips at once "
-        "(measure from the shoulder, and add the tool)": _beyond(np.zeros(3), upper_arm_forearm),
-    }
-    matched = [why for why, pattern in slips.items() if pattern == given]
+    slips = [
+        (tr("Your answers match distances measured from the world origin (the base plate), not from the shoulder: the "
+            "bound is a sphere about the J2 axis, {height:.2f} m above the base.", height=reach.p_world[2]),
+         _beyond(np.zeros(3), reach.radius)),
+        (tr("Your answers match a reach of a + b = {ab:.4f} m: the tool's {tool:.3f} m from the wrist centre to the "
+            "TCP belongs to the reach as well.", ab=upper_arm_forearm, tool=reach.lengths[-1]),
+         _beyond(reach.p_world, upper_arm_forearm)),
+        (tr("Your answers match distances from the world origin with a reach of a + b = {ab:.4f} m: two slips at once "
+            "(measure from the shoulder, and add the tool).", ab=upper_arm_forearm),
+         _beyond(np.zeros(3), upper_arm_forearm)),
+    ]
+    matched = [why for why, pattern in slips if pattern == given]
     if matched:
-        lines.append(f"  Your answers match {matched[0]}.")
+        lines.append("  " + matched[0])
     elif not any(given):
-        lines.append("  Some targets are farther from the shoulder than the whole chain is long: those are proved unreachable.")
+        lines.append("  " + tr("Some targets are farther from the shoulder than the whole chain is long: those are "
+                               "proved unreachable."))
     return Feedback(lines, False)
 
 
@@ -221,32 +239,36 @@ def check_exercise_8_2(answer: int) -> Feedback:
     truth = branches.index(best.branch)
     chosen = goal.solutions[answer]
     move = np.degrees(np.abs(best.q - q_current))
-    work = (f"  solution {truth} ({best.branch}), taken as {np.round(np.degrees(best.q), 1)} deg, is "
-            f"{np.linalg.norm(best.q - q_current):.2f} rad from q_current; its largest joint move is {move.max():.0f} deg")
+    work = "  " + tr("solution {truth} ({branch}), taken as {q} deg, is {distance:.2f} rad from q_current; its largest "
+                     "joint move is {largest:.0f} deg", truth=truth, branch=best.branch, q=np.round(np.degrees(best.q), 1),
+                     distance=np.linalg.norm(best.q - q_current), largest=move.max())
     if answer == truth:
-        return Feedback([f"  right: solution {answer}.", work], True)
+        return Feedback([mark(True, tr("solution {answer}.", answer=answer)), work], True)
     valid = [k for k, s in enumerate(goal.solutions) if s.within_limits]
     plain = min(valid, key=lambda k: np.linalg.norm(goal.solutions[k].q - q_current))
     slips = []
     if not chosen.within_limits:
-        slips.append(f"it breaks the limit of {', '.join(chosen.limit_breaks)}: the nearest solution must be one the arm "
-                     "can take (filter by within_limits first)")
+        slips.append(tr("Solution {answer}: it breaks the limit of {joints}: the nearest solution must be one the arm "
+                        "can take (filter by within_limits first).", answer=answer, joints=", ".join(chosen.limit_breaks)))
     if answer == plain:
-        slips.append(f"it is nearest when angles are compared as they are listed; but J6 ({chosen.space.names[5]}) spans "
-                     f"±360°, so {np.degrees(goal.solutions[truth].q[5]):.0f}° can also be reached as "
-                     f"{np.degrees(best.q[5]):.0f}°, next to q_current's {EXERCISE_8_2['q_current_deg'][5]:.0f}°: "
-                     "compare each angle with its nearest 2π alias in range")
+        slips.append(tr("Solution {answer}: it is nearest when angles are compared as they are listed; but J6 ({joint}) "
+                        "spans ±360°, so {listed:.0f}° can also be reached as {alias:.0f}°, next to q_current's "
+                        "{current:.0f}°: compare each angle with its nearest 2π alias in range.", answer=answer,
+                        joint=chosen.space.names[5], listed=np.degrees(goal.solutions[truth].q[5]),
+                        alias=np.degrees(best.q[5]), current=EXERCISE_8_2["q_current_deg"][5]))
     if answer == valid[0]:
-        slips.append("it is the first solution within the limits (the fixed 'within_limits' preference, and the one the "
-                     "target was made from); it ignores where the arm is now")
+        slips.append(tr("Solution {answer}: it is the first solution within the limits (the fixed 'within_limits' "
+                        "preference, and the one the target was made from); it ignores where the arm is now.",
+                        answer=answer))
     least = select_solution(goal, q_current, "least_motion")
     if least is not None and answer == branches.index(least.branch):
-        slips.append("it is the least *weighted* motion (big joints count more); the exercise asks for the plain "
-                     "distance ‖q - q_current‖")
-    lines = [f"  WRONG: solution {answer} ({chosen.branch}); the answer is solution {truth}."]
-    lines += [f"  Solution {answer}: {why}." for why in slips] or [
-        f"  Solution {answer} is {np.linalg.norm(chosen.space.nearest_alias(chosen.q, q_current) - q_current):.2f} rad "
-        "away; compute ‖q - q_current‖ for every solution within the limits."]
+        slips.append(tr("Solution {answer}: it is the least *weighted* motion (big joints count more); the exercise asks "
+                        "for the plain distance ‖q - q_current‖.", answer=answer))
+    lines = [mark(False, tr("solution {answer} ({branch}); the answer is solution {truth}.", answer=answer,
+                            branch=chosen.branch, truth=truth))]
+    lines += ["  " + why for why in slips] or ["  " + tr(
+        "Solution {answer} is {distance:.2f} rad away; compute ‖q - q_current‖ for every solution within the limits.",
+        answer=answer, distance=np.linalg.norm(chosen.space.nearest_alias(chosen.q, q_current) - q_current))]
     return Feedback(lines + [work], False)
 
 
@@ -299,25 +321,37 @@ def check_exercise_8_3(reached: Mapping[int, int], valid_poses: int) -> Feedback
     for b, g in zip(budgets, given):
         right = g == truth[b]
         ok &= right
-        lines.append(f"  {'right' if right else 'WRONG'}: at most {b} start{'s' if b > 1 else ''}: you said {g:g}, "
-                     f"the solver reaches {truth[b]} of {n}")
+        if b > 1:
+            text = tr("at most {b} starts: you said {given:g}, the solver reaches {truth} of {n}", b=b, given=g,
+                      truth=truth[b], n=n)
+        else:
+            text = tr("at most {b} start: you said {given:g}, the solver reaches {truth} of {n}", b=b, given=g,
+                      truth=truth[b], n=n)
+        lines.append(mark(bool(right), text))
     if not ok:
         if np.all(given <= 1.0) and np.any(given > 0):
-            lines.append("  Your numbers look like fractions; the exercise asks for counts of targets (out of 200).")
+            lines.append("  " + tr("Your numbers look like fractions; the exercise asks for counts of targets (out of 200)."))
         elif np.any(np.diff(given) < 0):
-            lines.append("  Your counts shrink with more starts: 'at most k starts' can only reach more targets. Count a "
-                         "target once it is reached by any of its first k starts, not by the k-th start alone.")
+            lines.append("  " + tr("Your counts shrink with more starts: 'at most k starts' can only reach more targets. "
+                                   "Count a target once it is reached by any of its first k starts, not by the k-th "
+                                   "start alone."))
         elif given[0] > 0 and np.all(given == given[0]):
-            lines.append("  Your count does not grow with more starts: either the restarts are not run yet, or every "
-                         "attempt begins from the same configuration (use starts[k][i] for attempt k, not "
-                         "starts[0][i]; a seeded generator made anew inside the loop repeats itself too).")
+            lines.append("  " + tr("Your count does not grow with more starts: either the restarts are not run yet, or "
+                                   "every attempt begins from the same configuration (use starts[k][i] for attempt k, "
+                                   "not starts[0][i]; a seeded generator made anew inside the loop repeats itself too)."))
     if valid_given == valid_truth:
-        lines.append(f"  right: {valid_truth} of {n} poses have a solution within the limits. Each target is the FK "
-                     "of an in-limit q, so a perfect restart strategy would reach all of them.")
+        lines.append(mark(True, tr("{valid} of {n} poses have a solution within the limits. Each target is the FK of an "
+                                   "in-limit q, so a perfect restart strategy would reach all of them.",
+                                   valid=valid_truth, n=n)))
     else:
         ok = False
-        why = {n_solutions: "that counts solutions (up to 8 per pose), not poses",
-               truth[budgets[-1]]: "that is what five restarts reach; the analytic solver answers for every pose"}
-        lines.append(f"  WRONG: you said {valid_given:g} poses have a solution within the limits; it is {valid_truth}"
-                     + (f": {why[valid_given]}." if valid_given in why else "."))
+        why = {n_solutions: tr("that counts solutions (up to 8 per pose), not poses"),
+               truth[budgets[-1]]: tr("that is what five restarts reach; the analytic solver answers for every pose")}
+        if valid_given in why:
+            text = tr("you said {given:g} poses have a solution within the limits; it is {valid}: {why}.",
+                      given=valid_given, valid=valid_truth, why=why[valid_given])
+        else:
+            text = tr("you said {given:g} poses have a solution within the limits; it is {valid}.",
+                      given=valid_given, valid=valid_truth)
+        lines.append(mark(False, text))
     return Feedback(lines, bool(ok))

@@ -15,7 +15,8 @@ import numpy as np
 from armbook._checks import callable_, finite_number, finite_vector
 from armbook.arm import ArmState
 from armbook.errors import InputValueError
-from armbook.exercises import Feedback, compare_with
+from armbook.exercises import Feedback, compare_with, mark
+from armbook.language import N_, tr
 from armbook.redundancy import (
     CENTRE_GAIN,
     IK_DAMPING,
@@ -30,12 +31,14 @@ from armbook.singularity import dls_step
 
 #: Exercise 9.1: four tasks; for each, n - rank J. (label, model, site, rows, q in degrees, why the rank drops).
 EXERCISE_9_1 = (
-    ("(a) arm6, the tool position", "arm6", "end_effector", "position", (40.0, -60.0, 100.0, 30.0, -70.0, 0.0), ""),
-    ("(b) arm6, tool position and orientation", "arm6", "end_effector", "pose", (40.0, -60.0, 100.0, 30.0, -70.0, 0.0), ""),
-    ("(c) arm6, position and orientation at j5 = 0", "arm6", "end_effector", "pose", (40.0, -60.0, 100.0, 30.0, 0.0, 0.0),
-     "at j5 = 0 the axes of j4 and j6 line up (a wrist singularity), so the 6 x 6 J has rank 5"),
-    ("(d) planar 3-link, the tip in XZ, stretched", "planar_3link", "tip", "xz", (0.0, 0.0, 0.0),
-     "stretched straight up, all three columns of J point along x, so the 2 x 3 J has rank 1"),
+    (N_("(a) arm6, the tool position"), "arm6", "end_effector", "position", (40.0, -60.0, 100.0, 30.0, -70.0, 0.0), ""),
+    (N_("(b) arm6, tool position and orientation"), "arm6", "end_effector", "pose",
+     (40.0, -60.0, 100.0, 30.0, -70.0, 0.0), ""),
+    (N_("(c) arm6, position and orientation at j5 = 0"), "arm6", "end_effector", "pose",
+     (40.0, -60.0, 100.0, 30.0, 0.0, 0.0),
+     N_("at j5 = 0 the axes of j4 and j6 line up (a wrist singularity), so the 6 x 6 J has rank 5")),
+    (N_("(d) planar 3-link, the tip in XZ, stretched"), "planar_3link", "tip", "xz", (0.0, 0.0, 0.0),
+     N_("stretched straight up, all three columns of J point along x, so the 2 x 3 J has rank 1")),
 )
 
 #: Exercise 9.2: the planar 3-link arm at q (degrees); a unit self-motion direction with dq_1 > 0.
@@ -83,20 +86,24 @@ def check_exercise_9_1(spare) -> Feedback:
             m = 2
         rank = n - truth
         if g == truth:
-            lines.append(f"  right: {label}: {g} (n = {n} joints, rank J = {rank})")
+            lines.append(mark(True, tr("{label}: {g} (n = {n} joints, rank J = {rank})", label=tr(label), g=g, n=n,
+                                       rank=rank)))
             continue
         ok = False
         if g < 0:
-            reason = "a count of joint directions cannot be negative: it is n - rank J, not rank J - n"
+            reason = tr("a count of joint directions cannot be negative: it is n - rank J, not rank J - n")
         elif g == rank:
-            reason = f"that is rank J, the task directions the joints can move; the spare ones are n - rank J = {n} - {rank}"
+            reason = tr("that is rank J, the task directions the joints can move; the spare ones are n - rank J = "
+                        "{n} - {rank}", n=n, rank=rank)
         elif g == n - m and why:
-            reason = f"n - m = {n} - {m} counts the task's numbers, but {why}: n - rank J = {truth}"
+            reason = tr("n - m = {n} - {m} counts the task's numbers, but {why}: n - rank J = {truth}", n=n, m=m,
+                        why=tr(why), truth=truth)
         elif g == n:
-            reason = "that is the number of joints; subtract the rank of the task Jacobian"
+            reason = tr("that is the number of joints; subtract the rank of the task Jacobian")
         else:
-            reason = f"build J for this task and count: n = {n}, rank J = {rank}"
-        lines.append(f"  WRONG: {label}: {g}, expected {truth}; {reason}.")
+            reason = tr("build J for this task and count: n = {n}, rank J = {rank}", n=n, rank=rank)
+        lines.append(mark(False, tr("{label}: {g}, expected {truth}; {reason}.", label=tr(label), g=g, truth=truth,
+                                    reason=reason)))
     return Feedback(lines, ok)
 
 
@@ -117,23 +124,26 @@ def check_exercise_9_2(dq) -> Feedback:
     truth = self_motion_direction(q)
     moves = float(np.linalg.norm(J @ given))
     size = float(np.linalg.norm(given))
-    said = f"you said dq = {np.array2string(given, precision=4)}: |dq| = {size:.4f}, |J dq| = {moves * 1000:.3f} mm/rad"
+    said = tr("you said dq = {dq}: |dq| = {size:.4f}, |J dq| = {moves:.3f} mm/rad",
+              dq=np.array2string(given, precision=4), size=size, moves=moves * 1000)
     if np.all(np.abs(given - truth) <= tol):
-        return Feedback([f"  right: {said}; the tip does not move, to first order."], True)
-    lines = [f"  WRONG: {said}; the answer is {np.array2string(truth, precision=4)}."]
+        return Feedback([mark(True, tr("{said}; the tip does not move, to first order.", said=said))], True)
+    lines = [mark(False, tr("{said}; the answer is {truth}.", said=said, truth=np.array2string(truth, precision=4)))]
     wrong_q = np.asarray(EXERCISE_9_2["q_deg"], float)  # the angles in degrees read as radians
     if size > 0 and np.all(np.abs(given / size - truth) <= tol):
-        lines.append("  The direction is right, but it is not a unit vector: divide it by its norm.")
+        lines.append("  " + tr("The direction is right, but it is not a unit vector: divide it by its norm."))
     elif np.all(np.abs(given + truth) <= tol):
-        lines.append("  It is a self-motion, but the other way round: the exercise asks for the one with dq_1 > 0.")
+        lines.append("  " + tr("It is a self-motion, but the other way round: the exercise asks for the one with "
+                               "dq_1 > 0."))
     elif np.all(np.abs(np.abs(given) - np.abs(self_motion_direction(wrong_q))) <= tol):
-        lines.append(f"  That is the self-motion at q = {tuple(EXERCISE_9_2['q_deg'])} *radians*: the angles went in as "
-                     "degrees. Convert with np.radians before computing J.")
+        lines.append("  " + tr("That is the self-motion at q = {q} *radians*: the angles went in as degrees. Convert "
+                               "with np.radians before computing J.", q=tuple(EXERCISE_9_2['q_deg'])))
     elif moves > 1e-6:
-        lines.append(f"  It moves the tip: J dq = {np.array2string(J @ given * 1000, precision=3)} mm/rad, not 0. "
-                     "A self-motion lies in the null space of J: take N z for some z, e.g. z = (1, 0, 0).")
+        lines.append("  " + tr("It moves the tip: J dq = {Jdq} mm/rad, not 0. A self-motion lies in the null space of "
+                               "J: take N z for some z, e.g. z = (1, 0, 0).",
+                               Jdq=np.array2string(J @ given * 1000, precision=3)))
     else:
-        lines.append("  It keeps the tip still, but is not the unit vector with dq_1 > 0.")
+        lines.append("  " + tr("It keeps the tip still, but is not the unit vector with dq_1 > 0."))
     return Feedback(lines, False)
 
 
@@ -160,25 +170,32 @@ def check_exercise_9_3(rest_cm) -> Feedback:
     given = finite_number("rest_cm", rest_cm, "cm")
     ref, rtol = exercise_9_3_answers(), EXERCISE_9_3["rtol"]
     close = lambda target: abs(given - target) <= rtol * abs(target)  # noqa: E731
-    said = f"you said {given:.4g} cm"
+    said = tr("you said {given:.4g} cm", given=given)
     if close(ref["exact"]) or close(ref["J b"]):
-        return Feedback([f"  right: {said}; |J b| = {ref['J b']:.3f} cm (the exact e* = -(J Jᵀ + λ²I) J⁺ᵀ b gives "
-                         f"{ref['exact']:.3f} cm: for σ ≫ λ the two agree)."], True)
+        return Feedback([mark(True, tr("{said}; |J b| = {Jb:.3f} cm (the exact e* = -(J Jᵀ + λ²I) J⁺ᵀ b gives "
+                                       "{exact:.3f} cm: for σ ≫ λ the two agree).", said=said, Jb=ref['J b'],
+                                       exact=ref['exact']))], True)
     hints = [
-        (ref["over alpha"], "you divided by α: in q ← q + α (Δq_DLS + b) α scales both parts alike, so the balance "
-                            "Δq_DLS = -b does not depend on it"),
-        (ref["no gain"], "the gain k = 0.05 is missing: b = k (q_c - q)"),
-        (ref["b"], "that is |b|, the bias in joint space (rad); the tool's offset is J b (m), then convert to cm"),
-        (100 * ref["b"], "that is |b| (rad) times 100, the bias in joint space; the tool's offset is |J b| (m)"),
-        (ref["J b"] / 100, "the right distance in metres; the exercise asks for centimetres"),
-        (ref["J b"] * 10, "the right distance in millimetres; the exercise asks for centimetres"),
-        (ref["degrees"], "the bias was computed with q in degrees against limits in radians; convert q with np.radians"),
+        (ref["over alpha"], N_("you divided by α: in q ← q + α (Δq_DLS + b) α scales both parts alike, so the balance "
+                               "Δq_DLS = -b does not depend on it")),
+        (ref["no gain"], N_("the gain k = 0.05 is missing: b = k (q_c - q)")),
+        (ref["b"], N_("that is |b|, the bias in joint space (rad); the tool's offset is J b (m), then convert to cm")),
+        (100 * ref["b"], N_("that is |b| (rad) times 100, the bias in joint space; the tool's offset is |J b| (m)")),
+        (ref["J b"] / 100, N_("the right distance in metres; the exercise asks for centimetres")),
+        (ref["J b"] * 10, N_("the right distance in millimetres; the exercise asks for centimetres")),
+        (ref["degrees"], N_("the bias was computed with q in degrees against limits in radians; convert q with "
+                            "np.radians")),
     ]
     why = next((text for target, text in hints if close(target)), None)
     if why is None and abs(given) < 1e-3:
-        why = "that is |J N b|, the projected bias, which does not move the tool; the naive step adds b itself"
-    return Feedback([f"  WRONG: {said}; the tool rests about {ref['J b']:.2f} cm from the target"
-                     + (f": {why}." if why else ": compute b = k (q_c - q), then |J b|.")], False)
+        why = N_("that is |J N b|, the projected bias, which does not move the tool; the naive step adds b itself")
+    if why:
+        text = tr("{said}; the tool rests about {Jb:.2f} cm from the target: {why}.", said=said, Jb=ref['J b'],
+                  why=tr(why))
+    else:
+        text = tr("{said}; the tool rests about {Jb:.2f} cm from the target: compute b = k (q_c - q), then |J b|.",
+                  said=said, Jb=ref['J b'])
+    return Feedback([mark(False, text)], False)
 
 
 # --- write it yourself: N = I - J⁺J and the projected bias step ------------------------------------
@@ -212,17 +229,17 @@ def _library_step(J, e, q, lower, upper) -> np.ndarray:
 #: The usual wrong versions of the step Δq = Δq_DLS + N b, and what each means.
 STEP_SLIPS: dict[str, tuple[Callable, str]] = {
     "naive": (lambda J, e, b, N, lam: dls_step(J, e, lam) + b,
-              "the bias is added outside the projector (Δq_DLS + b): that is the naive step, and J b moves the tool"),
+              N_("the bias is added outside the projector (Δq_DLS + b): that is the naive step, and J b moves the tool")),
     "all projected": (lambda J, e, b, N, lam: N @ (dls_step(J, e, lam) + b),
-                      "N multiplies the task step too: N Δq_DLS = 0, so the step no longer moves the tool towards the target"),
+                      N_("N multiplies the task step too: N Δq_DLS = 0, so the step no longer moves the tool towards the target")),
     "no bias": (lambda J, e, b, N, lam: dls_step(J, e, lam),
-                "the bias term is missing: that is the plain DLS step"),
+                N_("the bias term is missing: that is the plain DLS step")),
     "sign": (lambda J, e, b, N, lam: dls_step(J, e, lam) - N @ b,
-             "the bias has the wrong sign: b = k (q_c - q) pulls towards the centre, k (q - q_c) pushes to the limits"),
+             N_("the bias has the wrong sign: b = k (q_c - q) pulls towards the centre, k (q - q_c) pushes to the limits")),
     "lambda": (lambda J, e, b, N, lam: J.T @ np.linalg.solve(J @ J.T + lam * np.eye(J.shape[0]), e) + N @ b,
-               "the DLS step adds λ I instead of λ² I to J Jᵀ"),
+               N_("the DLS step adds λ I instead of λ² I to J Jᵀ")),
     "pinv": (lambda J, e, b, N, lam: np.linalg.pinv(J) @ e + N @ b,
-             "the task step is the undamped J⁺ e; the chapter's step is damped, Jᵀ (J Jᵀ + λ² I)⁻¹ e"),
+             N_("the task step is the undamped J⁺ e; the chapter's step is damped, Jᵀ (J Jᵀ + λ² I)⁻¹ e")),
 }
 
 
@@ -240,9 +257,9 @@ def _step_slip(my_step: Callable, cases) -> str | None:
 
 
 def _projector_slip(my_projector: Callable, cases) -> str | None:
-    slips = {"J^T": (lambda J: np.eye(J.shape[1]) - J.T @ J, "you used Jᵀ where the pseudo-inverse J⁺ belongs"),
-             "row space": (lambda J: np.linalg.pinv(J) @ J, "that is J⁺J, the projector onto the row space (the motions "
-                                                             "that move the tool); N is I minus it")}
+    slips = {"J^T": (lambda J: np.eye(J.shape[1]) - J.T @ J, N_("you used Jᵀ where the pseudo-inverse J⁺ belongs")),
+             "row space": (lambda J: np.linalg.pinv(J) @ J, N_("that is J⁺J, the projector onto the row space (the "
+                                                                "motions that move the tool); N is I minus it"))}
     for slip, text in slips.values():
         try:
             if all(np.allclose(np.asarray(my_projector(c[0]), float), slip(c[0]), rtol=0, atol=1e-9) for c in cases[:5]):
@@ -262,16 +279,17 @@ def compare_nullspace(my_projector: Callable, my_step: Callable, count: int = 60
     callable_("my_projector", my_projector)
     callable_("my_step", my_step)
     cases = nullspace_cases(count)
-    describe = lambda args: args[-1]  # noqa: E731
+    describe = lambda args: tr("{model} at q = ({q}) deg", model=args[-1].split(" at q = ")[0],  # noqa: E731
+                               q=", ".join(f"{v:.1f}" for v in np.degrees(args[2])))
     proj = compare_with(lambda J, *rest: my_projector(J), lambda J, *rest: nullspace_projector(J), cases,
                         "N = I - J⁺J", describe, shown=1)
     step = compare_with(lambda J, e, q, lo, up, _label: my_step(J, e, q, lo, up), lambda *args: _library_step(*args[:5]),
-                        cases, "the step Δq = Δq_DLS + N b (rad)", describe, shown=2)
+                        cases, tr("the step Δq = Δq_DLS + N b (rad)"), describe, shown=2)
     lines = ["  N = I - J⁺J:"] + proj.lines
     if not proj.all_correct and (slip := _projector_slip(my_projector, cases)):
-        lines.append(f"  It matches a usual slip: {slip}.")
-    lines += ["  the projected bias step:"] + step.lines
+        lines.append("  " + tr("It matches a usual slip: {slip}.", slip=tr(slip)))
+    lines += ["  " + tr("the projected bias step:")] + step.lines
     if not step.all_correct and (slip := _step_slip(my_step, cases)):
-        lines.append(f"  It matches a usual slip: {slip}.")
+        lines.append("  " + tr("It matches a usual slip: {slip}.", slip=tr(slip)))
     return Feedback(lines, proj.all_correct and step.all_correct)
 

@@ -22,8 +22,9 @@ import numpy as np
 from armbook._checks import finite_number, positive_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback
+from armbook.exercises import Feedback, mark
 from armbook.ik import IKResult, IKSolver
+from armbook.language import N_, language, text_width, tr
 from armbook.models import load
 from armbook.singularity import sigma_min
 from armbook.studies.ch07_singularities import near_straight_q
@@ -32,14 +33,24 @@ from armbook.workspace import ReachBound, reach_bound
 
 #: The gallery's rows: cause and fix, as the checkers quote them.
 ROWS = {
-    1: ("the target is outside the workspace", "screen it with the quick distance test; no setting can reach it"),
-    2: ("a plain pseudo-inverse near a singularity", "damped least squares (λ ≈ 0.02)"),
-    3: ("no clipping to the joint limits", "clip q after every step"),
-    4: ("only the position Jacobian was used for a pose", "stack J_pos and J_rot (mode='pose')"),
-    5: ("a stale Jacobian", "mj_forward (or mj_kinematics + mj_comPos) before reading it"),
-    6: ("several solutions", "a warm start from the current configuration"),
-    7: ("the step α is too large", "a smaller α (0.1 to 0.3) or a joint-step limit"),
+    1: (N_("the target is outside the workspace"), N_("screen it with the quick distance test; no setting can reach it")),
+    2: (N_("a plain pseudo-inverse near a singularity"), N_("damped least squares (λ ≈ 0.02)")),
+    3: (N_("no clipping to the joint limits"), N_("clip q after every step")),
+    4: (N_("only the position Jacobian was used for a pose"), N_("stack J_pos and J_rot (mode='pose')")),
+    5: (N_("a stale Jacobian"), N_("mj_forward (or mj_kinematics + mj_comPos) before reading it")),
+    6: (N_("several solutions"), N_("a warm start from the current configuration")),
+    7: (N_("the step α is too large"), N_("a smaller α (0.1 to 0.3) or a joint-step limit")),
 }
+
+
+def _sentences(*parts: str) -> str:
+    """Sentences in a row: a space between them in English, none in Chinese."""
+    return ("" if language() == "zh" else " ").join(p for p in parts if p)
+
+
+def _label(text: str, width: int = 20) -> str:
+    """``text`` padded to ``width`` columns as a terminal shows them (a CJK character takes two)."""
+    return text + " " * max(width - text_width(text), 1 if text.endswith(":") or text.endswith("：") else 0)
 
 # --- Exercise 10.1: which row is it? -------------------------------------------------------------
 
@@ -105,17 +116,22 @@ class Trace:
 
     def __str__(self) -> str:
         c, run = self.case, self.run
-        loop = ("pseudo-inverse" if c.step == "pinv" else "DLS, λ = 0.02") + f", α = {c.alpha:g}, " + \
-               ("clipped to the limits" if c.clip else "not clipped")
-        outside = ", ".join(run.outside_limits()) or "none"
-        end = f"converged after {run.iterations} steps" if run.converged else f"not converged after {run.iterations} steps"
+        loop = tr("{step}, α = {alpha:g}, {clipping}", step=tr("pseudo-inverse") if c.step == "pinv" else
+                  tr("DLS, λ = 0.02"), alpha=c.alpha,
+                  clipping=tr("clipped to the limits") if c.clip else tr("not clipped"))
+        outside = ", ".join(run.outside_limits()) or tr("none")
+        end = (tr("converged after {n} steps", n=run.iterations) if run.converged else
+               tr("not converged after {n} steps", n=run.iterations))
         return "\n".join([
-            f"case {c.label}: {c.model}, target {np.round(c.target, 3).tolist()} m, loop: {loop}",
-            f"  target {self.distance:.3f} m from the shoulder; reach {self.bound.radius:.3f} m",
-            f"  σ_min at the start {self.sigma[0]:.5f} m/rad, smallest along the run {self.sigma.min():.5f} m/rad",
-            "  error (m):          " + " ".join(f"{e:.3f}" for e in run.error),
-            "  largest step (deg): " + " ".join(f"{s:.0f}" for s in np.degrees(run.steps)),
-            f"  end: {end}; joints outside their limits: {outside}",
+            tr("case {label}: {model}, target {target} m, loop: {loop}", label=c.label, model=c.model,
+               target=np.round(c.target, 3).tolist(), loop=loop),
+            "  " + tr("target {distance:.3f} m from the shoulder; reach {reach:.3f} m", distance=self.distance,
+                      reach=self.bound.radius),
+            "  " + tr("σ_min at the start {start:.5f} m/rad, smallest along the run {least:.5f} m/rad",
+                      start=self.sigma[0], least=self.sigma.min()),
+            "  " + _label(tr("error (m):")) + " ".join(f"{e:.3f}" for e in run.error),
+            "  " + _label(tr("largest step (deg):")) + " ".join(f"{s:.0f}" for s in np.degrees(run.steps)),
+            "  " + tr("end: {end}; joints outside their limits: {outside}", end=end, outside=outside),
         ])
 
 
@@ -159,36 +175,46 @@ def _labelled(answer, labels: tuple[str, ...]) -> Mapping:
 def _why_not(t: Trace, said: int) -> str:
     """Why the numbers of ``t`` contradict row ``said`` (which is not its row)."""
     run, true = t.run, t.case.row
-    screen = (f"the target is {t.distance:.3f} m from the shoulder, beyond the reach of {t.bound.radius:.3f} m, "
-              f"so no configuration comes closer than {t.distance - t.bound.radius:.3f} m")
+    screen = tr("the target is {distance:.3f} m from the shoulder, beyond the reach of {reach:.3f} m, so no "
+                "configuration comes closer than {gap:.3f} m", distance=t.distance, reach=t.bound.radius,
+                gap=t.distance - t.bound.radius)
     if said == 1:
-        return (f"the quick test cannot rule this target out: it is {t.distance:.3f} m from the shoulder, "
-                f"within the reach of {t.bound.radius:.3f} m" + (", and the loop converged" if run.converged else ""))
+        if run.converged:
+            return tr("the quick test cannot rule this target out: it is {distance:.3f} m from the shoulder, within "
+                      "the reach of {reach:.3f} m, and the loop converged", distance=t.distance, reach=t.bound.radius)
+        return tr("the quick test cannot rule this target out: it is {distance:.3f} m from the shoulder, within the "
+                  "reach of {reach:.3f} m", distance=t.distance, reach=t.bound.radius)
     if said == 2:
         if t.sigma[0] > 0.01 and true == 1:
-            return (f"σ_min does fall to {t.sigma.min():.4f} m/rad, but only because the arm stretches towards a target it "
-                    f"cannot reach: {screen}. "
-                    + ("This loop already uses DLS; " if t.case.step == "dls" else "DLS would calm the steps, but ")
-                    + "no damping, not even a larger λ, makes the target reachable")
-        return (f"σ_min at the start is {t.sigma[0]:.3f} m/rad, far from 0; a twitch near a singularity shows a tiny "
-                f"σ_min and a first step that throws the tool away")
+            if t.case.step == "dls":
+                return tr("σ_min does fall to {least:.4f} m/rad, but only because the arm stretches towards a target "
+                          "it cannot reach: {screen}. This loop already uses DLS; no damping, not even a larger λ, "
+                          "makes the target reachable", least=t.sigma.min(), screen=screen)
+            return tr("σ_min does fall to {least:.4f} m/rad, but only because the arm stretches towards a target it "
+                      "cannot reach: {screen}. DLS would calm the steps, but no damping, not even a larger λ, makes "
+                      "the target reachable", least=t.sigma.min(), screen=screen)
+        return tr("σ_min at the start is {start:.3f} m/rad, far from 0; a twitch near a singularity shows a tiny "
+                  "σ_min and a first step that throws the tool away", start=t.sigma[0])
     if said == 3:
         if run.outside_limits() and not run.converged:
-            return (f"joints end outside their limits, but the loop never converged; row 3 is a converged answer "
-                    f"beyond a limit, and here {screen}")
-        return "no joint ends outside its limits" + (" (this loop clips to them)" if t.case.clip else "")
+            return tr("joints end outside their limits, but the loop never converged; row 3 is a converged answer "
+                      "beyond a limit, and here {screen}", screen=screen)
+        if t.case.clip:
+            return tr("no joint ends outside its limits (this loop clips to them)")
+        return tr("no joint ends outside its limits")
     if said in (4, 5, 6):
-        return {4: "only a position was asked for, so orientation is not part of the question",
-                5: "the plain loop recomputes the kinematics at every iterate: σ_min changes from step to step",
-                6: "one start, one run: several solutions show only when you compare runs from different starts"}[said]
+        return {4: tr("only a position was asked for, so orientation is not part of the question"),
+                5: tr("the plain loop recomputes the kinematics at every iterate: σ_min changes from step to step"),
+                6: tr("one start, one run: several solutions show only when you compare runs from different "
+                      "starts")}[said]
     # said == 7
     if true == 1:
-        return f"the error never settles, but no step size can fix that: {screen}"
+        return tr("the error never settles, but no step size can fix that: {screen}", screen=screen)
     if true == 2:
-        return (f"the first step multiplies a {run.error[0] * 100:.0f} cm error by {t.blow_up:.0f}, from σ_min = "
-                f"{t.sigma[0]:.5f} m/rad: the pseudo-inverse divides by σ, and a smaller α would only shrink a step "
-                f"that still points along the lost direction")
-    return f"the error falls steadily and the loop converged after {run.iterations} steps"
+        return tr("the first step multiplies a {error:.0f} cm error by {factor:.0f}, from σ_min = {start:.5f} m/rad: "
+                  "the pseudo-inverse divides by σ, and a smaller α would only shrink a step that still points "
+                  "along the lost direction", error=run.error[0] * 100, factor=t.blow_up, start=t.sigma[0])
+    return tr("the error falls steadily and the loop converged after {n} steps", n=run.iterations)
 
 
 def check_exercise_10_1(answer) -> Feedback:
@@ -200,10 +226,12 @@ def check_exercise_10_1(answer) -> Feedback:
         said, true = _row_answer(label, answer[label]), t.case.row
         if said == true:
             cause, fix = ROWS[true]
-            lines.append(f"  right: case {label} is row {true}, {cause}; fix: {fix}.")
+            lines.append(mark(True, tr("case {label} is row {row}, {cause}; fix: {fix}.", label=label, row=true,
+                                       cause=tr(cause), fix=tr(fix))))
             continue
         ok = False
-        lines.append(f"  WRONG: case {label} is not row {said} ({ROWS[said][0]}): {_why_not(t, said)}.")
+        lines.append(mark(False, tr("case {label} is not row {row} ({cause}): {why}.", label=label, row=said,
+                                    cause=tr(ROWS[said][0]), why=_why_not(t, said))))
     return Feedback(lines, ok)
 
 
@@ -244,48 +272,61 @@ def run_settings(label: str, alpha: float, lam: float = EXERCISE_10_2["lam"]) ->
 
 
 def _judge(label: str, chosen: tuple[float, float] | None) -> tuple[bool, str]:
+    """(right, the feedback line's text without its marker) for target ``label`` and the reader's (α, λ)."""
     solver, bound = _planar()
     d, reach = bound.distance(EXERCISE_10_2[label]), bound.radius
-    where = f"{label} is {d:.3f} m from the shoulder"
     if chosen is not None and chosen[0] > 1:
-        return False, (f"WRONG: α = {chosen[0]:g} would take more than the whole linearised step, the very thing "
-                       "that overshoots; the solver accepts α in (0, 1] only.")
+        return False, tr("α = {alpha:g} would take more than the whole linearised step, the very thing that "
+                         "overshoots; the solver accepts α in (0, 1] only.", alpha=chosen[0])
     if d > reach:  # nothing can converge
         if chosen is None:
-            return True, (f"right: no setting can make {label} converge: {where}, beyond the reach of {reach:.3f} m "
-                          f"(the quick test proves it); the fix is to screen the target, not to tune the solver.")
+            return True, tr("no setting can make {label} converge: {label} is {d:.3f} m from the shoulder, beyond "
+                            "the reach of {reach:.3f} m (the quick test proves it); the fix is to screen the target, "
+                            "not to tune the solver.", label=label, d=d, reach=reach)
         alpha, lam = chosen
         r = run_settings(label, alpha, lam)
-        ended = "stalled" if r.reason == "stalled" else f"ran out of iterations after {r.iterations},"
-        text = (f"WRONG: with α = {alpha:g}, λ = {lam:g} the solver {ended} {r.residual:.4f} m from {label}, and so "
-                f"will any setting: {where}, beyond the reach of {reach:.3f} m, so no configuration comes closer "
-                f"than {d - reach:.4f} m.")
-        if lam > EXERCISE_10_2["lam"]:
-            text += " Raising λ only damps the steps; it cannot bring a target within reach."
-        return False, text + " Answer None."
+        values = dict(alpha=alpha, lam=lam, residual=r.residual, label=label, d=d, reach=reach, gap=d - reach,
+                      iterations=r.iterations)
+        if r.reason == "stalled":
+            text = tr("with α = {alpha:g}, λ = {lam:g} the solver stalled {residual:.4f} m from {label}, and so will "
+                      "any setting: {label} is {d:.3f} m from the shoulder, beyond the reach of {reach:.3f} m, so no "
+                      "configuration comes closer than {gap:.4f} m.", **values)
+        else:
+            text = tr("with α = {alpha:g}, λ = {lam:g} the solver ran out of iterations after {iterations}, "
+                      "{residual:.4f} m from {label}, and so will any setting: {label} is {d:.3f} m from the "
+                      "shoulder, beyond the reach of {reach:.3f} m, so no configuration comes closer than "
+                      "{gap:.4f} m.", **values)
+        damped = tr("Raising λ only damps the steps; it cannot bring a target within reach.") \
+            if lam > EXERCISE_10_2["lam"] else ""
+        return False, _sentences(text, damped, tr("Answer None."))
     if chosen is None:
-        return False, (f"WRONG: {label} is not out of reach ({where}, within the reach of {reach:.3f} m), and a "
-                       "small enough α gets there: try one.")
+        return False, tr("{label} is not out of reach ({label} is {d:.3f} m from the shoulder, within the reach of "
+                         "{reach:.3f} m), and a small enough α gets there: try one.", label=label, d=d, reach=reach)
     alpha, lam = chosen
     r = run_settings(label, alpha, lam)
-    said = f"α = {alpha:g}, λ = {lam:g}"
+    values = dict(alpha=alpha, lam=lam, residual=r.residual, label=label, iterations=r.iterations)
     if r.success:
-        return True, f"right: with {said} the solver converged in {r.iterations} iterations, {r.residual:.1e} m from {label}."
+        return True, tr("with α = {alpha:g}, λ = {lam:g} the solver converged in {iterations} iterations, "
+                        "{residual:.1e} m from {label}.", **values)
     if r.reason == "max_iter":
-        return False, (f"WRONG: with {said} the solver is still {r.residual:.3f} m from {label} after {r.iterations} "
-                       "iterations: a step that small only crawls; take a larger α.")
+        return False, tr("with α = {alpha:g}, λ = {lam:g} the solver is still {residual:.3f} m from {label} after "
+                         "{iterations} iterations: a step that small only crawls; take a larger α.", **values)
     pinned = [n for n, v, lo, hi in zip(r.joints, r.q, solver.lower, solver.upper)
               if abs(v - lo) < 1e-9 or abs(v - hi) < 1e-9]
-    text = f"WRONG: with {said} the solver stalled {r.residual:.3f} m from {label} after {r.iterations} iterations"
-    if pinned:
-        text += (f", with {', '.join(pinned)} pressed against {'its limit' if len(pinned) == 1 else 'their limits'}: "
-                 "steps this large carry the arm into that corner; take a smaller fraction α.")
+    if len(pinned) == 1:
+        text = tr("with α = {alpha:g}, λ = {lam:g} the solver stalled {residual:.3f} m from {label} after "
+                  "{iterations} iterations, with {joints} pressed against its limit: steps this large carry the arm "
+                  "into that corner; take a smaller fraction α.", joints=pinned[0], **values)
+    elif pinned:
+        text = tr("with α = {alpha:g}, λ = {lam:g} the solver stalled {residual:.3f} m from {label} after "
+                  "{iterations} iterations, with {joints} pressed against their limits: steps this large carry the "
+                  "arm into that corner; take a smaller fraction α.", joints=", ".join(pinned), **values)
     else:
-        tail = " ".join(f"{e:.3f}" for e in r.history[-6:])
-        text += f" (last errors {tail} m): the step still overshoots; take a smaller fraction α."
-    if lam > EXERCISE_10_2["lam"]:
-        text += f" Raising λ to {lam:g} was not enough here."
-    return False, text
+        text = tr("with α = {alpha:g}, λ = {lam:g} the solver stalled {residual:.3f} m from {label} after "
+                  "{iterations} iterations (last errors {tail} m): the step still overshoots; take a smaller "
+                  "fraction α.", tail=" ".join(f"{e:.3f}" for e in r.history[-6:]), **values)
+    raised = tr("Raising λ to {lam:g} was not enough here.", lam=lam) if lam > EXERCISE_10_2["lam"] else ""
+    return False, _sentences(text, raised)
 
 
 def check_exercise_10_2(answer) -> Feedback:
@@ -298,4 +339,4 @@ def check_exercise_10_2(answer) -> Feedback:
     answer = _labelled(answer, ("P", "Q"))
     chosen = {label: _settings(label, answer[label]) for label in ("P", "Q")}
     verdicts = [_judge(label, chosen[label]) for label in ("P", "Q")]
-    return Feedback([f"  {text}" for _, text in verdicts], all(ok for ok, _ in verdicts))
+    return Feedback([mark(ok, text) for ok, text in verdicts], all(ok for ok, _ in verdicts))

@@ -17,8 +17,9 @@ import numpy as np
 from armbook._checks import finite_number
 from armbook.arm import ArmState
 from armbook.errors import InputTypeError, InputValueError
-from armbook.exercises import Feedback
-from armbook.grasp import BLOCK_HALF, BlockTask, grasp_yaws, key_poses
+from armbook.exercises import Feedback, mark
+from armbook.grasp import BLOCK_HALF, BlockTask, grasp_yaws, key_poses, pose_label
+from armbook.language import language, tr
 from armbook.models import load, name_to_id
 from armbook.motion_plan import LINKED, SIGMA_MIN_SAFE, Plan, PickPlacePlanner
 
@@ -84,39 +85,42 @@ def check_exercise_11_1(z: float) -> Feedback:
     z = finite_number("z", z, "m")
     truth, clearance, half = exercise_11_1_truth(), EXERCISE_11_1["tip_clearance"], pad_half_length()
     reach = pad_tip_beyond_tcp()
-    middle = ("the TCP sits at its middle" if abs(reach - half) < 1e-9
-              else f"its middle is {(reach - half) * 1000:.0f} mm beyond the TCP")
-    work = (f"  the pad tips reach {reach * 1000:.0f} mm beyond the TCP (the pad is "
-            f"{2 * half * 1000:.0f} mm long along the tool and {middle}), so the TCP is at "
-            f"{clearance * 1000:.0f} mm + {pad_tip_beyond_tcp() * 1000:.0f} mm = {truth:.3f} m; the block's centre is at "
-            f"{BLOCK_HALF:.3f} m, so the TCP grasps {(truth - BLOCK_HALF) * 1000:.0f} mm above it, as key_poses does "
-            f"(grasp z = {grasp_height_used():.3f} m)")
+    middle = (tr("the TCP sits at its middle") if abs(reach - half) < 1e-9
+              else tr("its middle is {offset:.0f} mm beyond the TCP", offset=(reach - half) * 1000))
+    work = "  " + tr("the pad tips reach {reach:.0f} mm beyond the TCP (the pad is {length:.0f} mm long along the tool "
+                     "and {middle}), so the TCP is at {clearance:.0f} mm + {reach:.0f} mm = {truth:.3f} m; the "
+                     "block's centre is at {centre:.3f} m, so the TCP grasps {above:.0f} mm above it, as key_poses "
+                     "does (grasp z = {used:.3f} m)", reach=reach * 1000, length=2 * half * 1000, middle=middle,
+                     clearance=clearance * 1000, truth=truth, centre=BLOCK_HALF, above=(truth - BLOCK_HALF) * 1000,
+                     used=grasp_height_used())
     if abs(z - truth) <= HEIGHT_TOL:
-        return Feedback([f"  right: z = {z:.4f} m.", work], True)
+        return Feedback([mark(True, tr("z = {z:.4f} m.", z=z)), work], True)
+    mm = dict(clearance=clearance * 1000, reach=reach * 1000, half=half * 1000, tips=(BLOCK_HALF - reach) * 1000)
     slips = [
-        (BLOCK_HALF, "the block's centre: the TCP sits between the pads, half a pad length above their tips, so "
-                     f"the tips would be at {(BLOCK_HALF - reach) * 1000:.0f} mm, inside the table"),
-        (2 * BLOCK_HALF, "the block's top: the height of the block is not what decides; the pad tips do, and they "
-                         f"must stop {clearance * 1000:.0f} mm above the table"),
-        (clearance, f"only the {clearance * 1000:.0f} mm clearance: that is where the pad tips stop, not the TCP; add "
-                    "how far the tips reach beyond the TCP"),
-        (reach, f"only the pads' reach beyond the TCP ({reach * 1000:.0f} mm): the tips would just touch the table; "
-                f"add the {clearance * 1000:.0f} mm clearance"),
-        (BLOCK_HALF + clearance, "the block's centre plus the clearance: the clearance belongs to the pad tips, and "
-                                 "the tips are half a pad length below the TCP, not at the block's centre"),
-        (clearance + 2 * half, "the full pad length: the TCP is midway along the pads, so only half the pad "
-                               f"({half * 1000:.0f} mm) lies between the TCP and the tips"),
-        (2 * BLOCK_HALF + clearance, "the block's top plus the clearance: the fingers hang down beside the block, "
-                                     "so their tips are measured from the table, not from the block's top"),
+        (BLOCK_HALF, tr("the block's centre: the TCP sits between the pads, half a pad length above their tips, so "
+                        "the tips would be at {tips:.0f} mm, inside the table", **mm)),
+        (2 * BLOCK_HALF, tr("the block's top: the height of the block is not what decides; the pad tips do, and "
+                            "they must stop {clearance:.0f} mm above the table", **mm)),
+        (clearance, tr("only the {clearance:.0f} mm clearance: that is where the pad tips stop, not the TCP; add how "
+                       "far the tips reach beyond the TCP", **mm)),
+        (reach, tr("only the pads' reach beyond the TCP ({reach:.0f} mm): the tips would just touch the table; add "
+                   "the {clearance:.0f} mm clearance", **mm)),
+        (BLOCK_HALF + clearance, tr("the block's centre plus the clearance: the clearance belongs to the pad tips, "
+                                    "and the tips are half a pad length below the TCP, not at the block's centre")),
+        (clearance + 2 * half, tr("the full pad length: the TCP is midway along the pads, so only half the pad "
+                                  "({half:.0f} mm) lies between the TCP and the tips", **mm)),
+        (2 * BLOCK_HALF + clearance, tr("the block's top plus the clearance: the fingers hang down beside the "
+                                        "block, so their tips are measured from the table, not from the block's top")),
     ]
     matched = [why for value, why in slips if abs(z - value) <= HEIGHT_TOL]
-    lines = [f"  WRONG: z = {z:.4f} m; the TCP must be at {truth:.3f} m."]
+    lines = [mark(False, tr("z = {z:.4f} m; the TCP must be at {truth:.3f} m.", z=z, truth=truth))]
     if matched:
-        lines.append(f"  {z:.3f} m is " + "; or ".join(matched) + ".")
+        lines.append("  " + tr("{z:.3f} m is {what}.", z=z, what=tr("; or ").join(matched)))
     elif abs(z / 1000 - truth) <= HEIGHT_TOL:
-        lines.append("  Your number looks like millimetres; give z in metres.")
+        lines.append("  " + tr("Your number looks like millimetres; give z in metres."))
     else:
-        lines.append("  Start from the table: where must the pad tips be, and how far beyond the TCP do they reach?")
+        lines.append("  " + tr("Start from the table: where must the pad tips be, and how far beyond the TCP do they "
+                               "reach?"))
     return Feedback(lines + [work], False)
 
 
@@ -195,20 +199,24 @@ def check_exercise_11_2(answer: int) -> Feedback:
     clearance = tray["clearance"]
     chosen = result.solutions[answer]
     good = ", ".join(str(k) for k in tray["clear"])
-    work = (f"  the tray's clearance is {clearance:.2f} m (its underside at {tray['underside']:.2f} m less the "
-            f"{housing_radius() * 100:.0f} cm housing); the wrist centre is at {wrist:.3f} m for every solution (the "
-            f"pose fixes it); solutions {good} are within the limits with the elbow at "
-            f"{min(elbows[k] for k in tray['clear']):.3f} m")
+    work = "  " + tr("the tray's clearance is {clearance:.2f} m (its underside at {underside:.2f} m less the "
+                     "{housing:.0f} cm housing); the wrist centre is at {wrist:.3f} m for every solution (the pose "
+                     "fixes it); solutions {good} are within the limits with the elbow at {elbow:.3f} m",
+                     clearance=clearance, underside=tray['underside'], housing=housing_radius() * 100, wrist=wrist,
+                     good=good, elbow=min(elbows[k] for k in tray['clear']))
     if answer in tray["clear"]:
-        return Feedback([f"  right: solution {answer} ({chosen.branch}): within the limits, its elbow at "
-                         f"{elbows[answer]:.3f} m, {clearance - elbows[answer]:.2f} m below the clearance.", work], True)
-    lines = [f"  WRONG: solution {answer} ({chosen.branch}); take one of {good}."]
+        return Feedback([mark(True, tr("solution {answer} ({branch}): within the limits, its elbow at {elbow:.3f} m, "
+                                       "{below:.2f} m below the clearance.", answer=answer, branch=chosen.branch,
+                                       elbow=elbows[answer], below=clearance - elbows[answer])), work], True)
+    lines = [mark(False, tr("solution {answer} ({branch}); take one of {good}.", answer=answer, branch=chosen.branch,
+                            good=good))]
     if not chosen.within_limits:
-        lines.append(f"  Solution {answer} breaks the limit of {', '.join(chosen.limit_breaks)}: the arm cannot take it, "
-                     "whatever the tray.")
+        lines.append("  " + tr("Solution {answer} breaks the limit of {joints}: the arm cannot take it, whatever the "
+                               "tray.", answer=answer, joints=", ".join(chosen.limit_breaks)))
     if elbows[answer] > clearance:
-        lines.append(f"  Solution {answer}: its elbow is at {elbows[answer]:.2f} m, {elbows[answer] - clearance:.2f} m "
-                     f"above the tray's clearance ({clearance:.2f} m): the elbow housing hits the tray.")
+        lines.append("  " + tr("Solution {answer}: its elbow is at {elbow:.2f} m, {above:.2f} m above the tray's "
+                               "clearance ({clearance:.2f} m): the elbow housing hits the tray.", answer=answer,
+                               elbow=elbows[answer], above=elbows[answer] - clearance, clearance=clearance))
     return Feedback(lines + [work], False)
 
 
@@ -236,9 +244,10 @@ def plan_task(task: BlockTask) -> Plan:
 
 def _breaks(s) -> str:
     """The joints a solution puts outside their ranges, with the numbers (degrees)."""
-    return ", ".join(f"{joint} = {math.degrees(s.q[j]):.0f}° outside {math.degrees(s.space.lower[j]):.0f}.."
-                     f"{math.degrees(s.space.upper[j]):.0f}°" for j, joint in enumerate(s.space.names)
-                     if joint in s.limit_breaks)
+    return tr(", ").join(tr("{joint} = {angle:.0f}° outside {lower:.0f}..{upper:.0f}°", joint=joint,
+                            angle=math.degrees(s.q[j]), lower=math.degrees(s.space.lower[j]),
+                            upper=math.degrees(s.space.upper[j]))
+                         for j, joint in enumerate(s.space.names) if joint in s.limit_breaks)
 
 
 def _elbow_failure(task: BlockTask, elbow: str) -> str | None:
@@ -262,20 +271,29 @@ def _elbow_failure(task: BlockTask, elbow: str) -> str | None:
             if usable[name]:
                 alone = usable[name][0]
                 j5 = alone.space.names.index("j5")
-                reasons.append(f"the {name.replace('_', '-')} pose alone has one ({alone.branch}, "
-                               f"j5 = {math.degrees(alone.q[j5]):.0f}°)")
+                reasons.append(tr("the {key} pose alone has one ({branch}, j5 = {j5:.0f}°)", key=pose_label(name),
+                                  branch=alone.branch, j5=math.degrees(alone.q[j5])))
                 continue
-            parts = [f"{s.branch} has σ_min {planner.sigma_min_at(s.q):.3f} < {SIGMA_MIN_SAFE}" if s.within_limits
-                     else f"{s.branch} needs {_breaks(s)}" for s in mine] or [results[name].reason]
-            reasons.append(f"{name.replace('_', '-')}: " + "; ".join(parts))
-        first = "; ".join(dict.fromkeys(r.replace("retreat:", "pre-place:") for r in reasons))
-    return first + (", but the straight lines join carry, pre-place, place and retreat, so all four need the same "
-                    "branch (each flip mirrors its twin's j5)")
+            parts = [tr("{branch} has σ_min {sigma:.3f} < {safe}", branch=s.branch, sigma=planner.sigma_min_at(s.q),
+                        safe=SIGMA_MIN_SAFE) if s.within_limits
+                     else tr("{branch} needs {breaks}", branch=s.branch, breaks=_breaks(s)) for s in mine] \
+                or [results[name].reason]
+            # the retreat pose is the pre-place pose: its failure is said once, as the pre-place's
+            reasons.append(tr("{key}: {reasons}", key=pose_label("pre_place" if name == "retreat" else name),
+                              reasons=tr("; ").join(parts)))
+        first = tr("; ").join(dict.fromkeys(reasons))
+    return tr("{reasons}, but the straight lines join carry, pre-place, place and retreat, so all four need the same "
+              "branch (each flip mirrors its twin's j5)", reasons=first)
 
 
-@functools.lru_cache(maxsize=1)
 def exercise_11_3_facts() -> dict:
     """What the planner does on the table and on the platform, and why the other elbow fails there."""
+    return _exercise_11_3_facts(language())
+
+
+@functools.lru_cache(maxsize=2)
+def _exercise_11_3_facts(reader_language: str) -> dict:
+    """:func:`exercise_11_3_facts` once per language (its sentences are in the reader's language)."""
     table, platform = plan_task(exercise_11_3_task(0.0)), plan_task(exercise_11_3_task())
     elbow = "up" if "elbow up" in platform.branches[1] else "down"
     other = "down" if elbow == "up" else "up"
@@ -300,40 +318,42 @@ def check_exercise_11_3(task: BlockTask, elbow: str) -> Feedback:
     for name, given, truth in where:
         if not np.allclose(given, truth, atol=1e-9):
             ok = False
-            lines.append(f"  WRONG: {name} = {given}; the exercise's is {truth}.")
+            lines.append(mark(False, tr("{name} = {given}; the exercise's is {truth}.", name=name, given=given,
+                                        truth=truth)))
     if abs(task.place_height - H) <= HEIGHT_TOL:
-        lines.append(f"  right: place_height = {task.place_height:.3f} m, the platform's top.")
+        lines.append(mark(True, tr("place_height = {height:.3f} m, the platform's top.", height=task.place_height)))
     else:
         ok = False
         if abs(task.place_height - (H + BLOCK_HALF)) <= HEIGHT_TOL:
-            why = (f"the block's centre on the platform: place_height is the surface the block stands on; BlockTask "
-                   f"adds the half block ({BLOCK_HALF:.2f} m) itself, so yours would open the gripper "
-                   f"{BLOCK_HALF * 100:.0f} cm above the platform and drop the block")
+            why = tr("the block's centre on the platform: place_height is the surface the block stands on; BlockTask "
+                     "adds the half block ({half:.2f} m) itself, so yours would open the gripper {half_cm:.0f} cm "
+                     "above the platform and drop the block", half=BLOCK_HALF, half_cm=BLOCK_HALF * 100)
         elif task.place_height <= HEIGHT_TOL:
-            why = (f"the table: the platform is forgotten, so the arm would try to set the block down {H * 100:.0f} cm "
-                   "below the platform's top, through the platform")
+            why = tr("the table: the platform is forgotten, so the arm would try to set the block down {depth:.0f} cm "
+                     "below the platform's top, through the platform", depth=H * 100)
         else:
-            why = "the height of the platform's top is what BlockTask needs"
-        lines.append(f"  WRONG: place_height = {task.place_height:.3f} m; it must be {H:.3f} m: {why}.")
+            why = tr("the height of the platform's top is what BlockTask needs")
+        lines.append(mark(False, tr("place_height = {height:.3f} m; it must be {H:.3f} m: {why}.",
+                                    height=task.place_height, H=H, why=why)))
     platform, table = facts["platform"], facts["table"]
     if not platform.ok:  # the scenario itself; exercise_11_3_facts is tested
         raise AssertionError(platform.message)
-    chose = f"the planner places on the {platform.branches[1]} branch"
+    chose = tr("the planner places on the {branch} branch", branch=platform.branches[1])
     if elbow == facts["elbow"]:
-        lines.append(f"  right: elbow {elbow}; {chose}.")
+        lines.append(mark(True, tr("elbow {elbow}; {chose}.", elbow=elbow, chose=chose)))
     else:
         ok = False
-        lines.append(f"  WRONG: elbow {elbow}; on the platform the place configuration must use elbow {facts['elbow']} "
-                     f"({chose}).")
+        lines.append(mark(False, tr("elbow {elbow}; on the platform the place configuration must use elbow {right} "
+                                    "({chose}).", elbow=elbow, right=facts['elbow'], chose=chose)))
     other = facts["other"]
-    lines.append(f"  Elbow {other} on the platform fails: {facts['other_on_platform']}.")
+    lines.append("  " + tr("Elbow {other} on the platform fails: {why}.", other=other, why=facts['other_on_platform']))
     if facts["other_on_table"] is None:
-        lines.append(f"  On the table (place_height 0) both elbows would work: the planner takes "
-                     f"{table.branches[1]} there, the least joint motion; the platform's {H * 100:.0f} cm take the "
-                     f"elbow-{other} choice away.")
+        lines.append("  " + tr("On the table (place_height 0) both elbows would work: the planner takes {branch} "
+                               "there, the least joint motion; the platform's {H:.0f} cm take the elbow-{other} "
+                               "choice away.", branch=table.branches[1], H=H * 100, other=other))
     if abs(task.place_height - H) > HEIGHT_TOL:
         z_yours = key_poses(task, task.block_yaw, task.place_yaw)["place"][2, 3]
         z_right = key_poses(exercise_11_3_task(), task.block_yaw, task.place_yaw)["place"][2, 3]
-        lines.append(f"  With your place_height the gripper opens with the TCP at z = {z_yours:.3f} m; on the platform "
-                     f"it must open at {z_right:.3f} m.")
+        lines.append("  " + tr("With your place_height the gripper opens with the TCP at z = {yours:.3f} m; on the "
+                               "platform it must open at {right:.3f} m.", yours=z_yours, right=z_right))
     return Feedback(lines, ok)

@@ -20,6 +20,7 @@ from armbook.arm import ArmState
 from armbook.errors import InputValueError
 from armbook.jacobian import PLANE_ROWS, motion_plane, task_rows
 from armbook.joints import Joint, check_q, path_joints
+from armbook.language import N_, pad, tr
 from armbook.singularity import (
     PINV_RCOND,
     adaptive_damping,
@@ -112,9 +113,10 @@ def planar_sweep(model: mujoco.MjModel, data: mujoco.MjData, eps_values: Sequenc
     return rows
 
 
+
 def format_sweep_table(rows: Sequence[SweepRow], lam: float = SWEEP_LAMBDA) -> str:
     """The sweep as text, with the chapter code's digits: σ 5 decimals, pinv 3, DLS 4."""
-    lines = [f"{'ε [rad]':>8} | {'σ_min [m/rad]':>13} | {'‖Δq‖ pinv [rad]':>15} | {'(deg)':>7} | "
+    lines = [f"{'ε [rad]':>8} | {'σ_min [m/rad]':>13} | {'‖Δq‖ pinv [rad]':>15} | {pad(tr('(deg)'), 7, align='>')} | "
              f"{f'‖Δq‖ DLS λ={lam:g} [rad]':>22}", "-" * 78]
     for r in rows:
         lines.append(f"{r.eps:>8g} | {r.sigma_min:>13.5f} | {r.dq_pinv:>15.3f} | {r.dq_pinv_deg:>7.0f} | {r.dq_dls:>22.4f}")
@@ -158,8 +160,10 @@ def strategy_sweep(model: mujoco.MjModel, data: mujoco.MjData, eps_values: Seque
 def format_strategy_table(rows: Sequence[StrategyRow]) -> str:
     """The strategy comparison as text: ‖Δq‖ in rad, the task error in mm."""
     names = ("pinv", "DLS", "adaptive")
-    lines = [f"{'ε [rad]':>7} | {'σ_min':>7} | {'λ adapt':>7} | " + " | ".join(f"{f'‖Δq‖ {n}':>13}" for n in names)
-             + " | " + " | ".join(f"{f'error {n}':>12}" for n in names[1:]),
+    shown = {"pinv": "pinv", "DLS": "DLS", "adaptive": tr("adaptive")}  # the strategies' names in the header
+    lines = [f"{'ε [rad]':>7} | {'σ_min':>7} | {pad(tr('λ adapt'), 7, align='>')} | "
+             + " | ".join(pad(f"‖Δq‖ {shown[n]}", 13, align='>') for n in names)
+             + " | " + " | ".join(pad(tr("error {name}", name=shown[n]), 12, align='>') for n in names[1:]),
              f"{'':>7} | {'[m/rad]':>7} | {'[m/rad]':>7} | " + " | ".join(f"{'[rad]':>13}" for _ in names)
              + " | " + " | ".join(f"{'[mm]':>12}" for _ in names[1:]), "-" * 107]
     for r in rows:
@@ -236,7 +240,7 @@ class SingularPose:
     """A singular configuration of arm6 and the joint a demo slider moves through it.
 
     ``q`` (rad) is singular; ``joint`` is the index of the joint whose offset (rad) from
-    q[joint] the slider sets; ``why`` says what lines up.
+    q[joint] the slider sets; ``why`` says what lines up (in English: show it with ``tr(pose.why)``).
     """
 
     kind: str
@@ -256,11 +260,11 @@ def arm6_singular_poses(model: mujoco.MjModel) -> dict[str, SingularPose]:
     g = arm_plane_geometry(model)
     poses = {
         "boundary": SingularPose("boundary", np.array([0.0, -1.0, g.j3_outstretched, 0.0, 0.8, 0.0]), 2,
-                                 "upper arm and forearm in line (shoulder, elbow and wrist centre collinear)"),
+                                 N_("upper arm and forearm in line (shoulder, elbow and wrist centre collinear)")),
         "wrist": SingularPose("wrist", np.array([0.0, -0.3, 1.2, 0.4, 0.0, 0.0]), 4,
-                              "J5 = 0: the J4 and J6 axes coincide"),
+                              N_("J5 = 0: the J4 and J6 axes coincide")),
         "shoulder": SingularPose("shoulder", np.array([0.0, 0.6, g.j3_on_j1_axis(0.6), 0.0, 0.8, 0.0]), 1,
-                                 "the wrist centre lies on the J1 axis"),
+                                 N_("the wrist centre lies on the J1 axis")),
     }
     joints = path_joints(model, "end_effector")
     for pose in poses.values():

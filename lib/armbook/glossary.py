@@ -153,7 +153,7 @@ GLOSSARY: tuple[Entry, ...] = (
        "06_jacobian.ipynb", "armbook.jacobian.numeric_jacobian"),
     _e("Manipulability", "可操作度", N_("Yoshikawa's w = √det(J Jᵀ): how freely the tool can move; 0 at a singularity."),
        "06_jacobian.ipynb", "armbook.jacobian.manipulability"),
-    _e("Manipulability ellipse", "可操作度椭球", N_("The tool velocities that unit joint speed can produce, with axes σ_i u_i."),
+    _e("Manipulability ellipse", "可操作度椭圆", N_("The tool velocities that unit joint speed can produce, with axes σ_i u_i."),
        "06_jacobian.ipynb", "armbook.jacobian.ellipse_outline"),
     _e("Singular value", "奇异值", N_("σ_i of J = U Σ Vᵀ: how much tool motion one unit of joint motion v_i gives."),
        "07_singularities.ipynb", "armbook.singularity.singular_values"),

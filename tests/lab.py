@@ -338,11 +338,12 @@ def check_chapter(browser, url: str, settings: str, chapter: str, steps: int = S
         shut_down_kernels(url)
 
 
-def chapter_tests(overrides: dict[str, dict] | None, settings_name: str):
+def chapter_tests(overrides: dict[str, dict] | None, settings_name: str, also: tuple[str, ...] = ()):
     """The fixtures and the test of one JupyterLab run over every chapter, for a test module.
 
     Returns (lab_url fixture, browser fixture, test function); a module assigns them to module
-    names so that pytest collects them. One module per setting lets the runs go side by side.
+    names so that pytest collects them. ``also`` adds notebooks (paths below ``notebooks/``, such
+    as Chinese chapters) to the run. One module per setting lets the runs go side by side.
     """
     import pytest
 
@@ -371,7 +372,7 @@ def chapter_tests(overrides: dict[str, dict] | None, settings_name: str):
             yield chromium
             chromium.close()
 
-    @pytest.mark.parametrize("chapter", [p.name for p in book_notebooks()])
+    @pytest.mark.parametrize("chapter", [p.name for p in book_notebooks()] + list(also))
     def test_every_control_of_every_demo_updates_every_step(lab_url, browser, chapter):
         report[chapter] = check_chapter(browser, lab_url, settings_name, chapter)
 

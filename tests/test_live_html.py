@@ -170,6 +170,57 @@ def test_a_slider_moves_qpos_readout_and_pixels(book, context):
     page.close()
 
 
+def test_moving_the_base_carries_the_arm_and_its_frames_as_python_does(book, context):
+    """Chapter 2's base explorer, live: the base sliders write body_pos/body_quat in the page, and
+    T_world_base, the TCP in both frames and the pick point in the world agree with
+    armbook.base.MovableBase to 1e-12; the picture and the readout follow."""
+    from armbook.arm import ArmState
+    from armbook.base import MovableBase
+    from armbook.frames import invert_transform, transform_point, xyz_yaw_transform
+    from armbook.studies.ch02_pose_and_frames import HOVER_KEYFRAME, PICK_POS_BASE
+
+    page, problems = open_live(context, (book / page_of("base_frames_explorer")).as_uri())
+    k = page.evaluate("armbookLive.demos.findIndex(d => d && d.spec.base)")
+    assert k >= 0, "the base explorer runs live"
+    arm = ArmState.load("arm6", keyframe=HOVER_KEYFRAME)
+    base = MovableBase(arm.model)
+    for x, y, yaw, j1 in ((0.0, 0.0, 0.0, None), (0.25, -0.1, 90.0, 30.0), (-0.4, 0.4, -180.0, -45.0), (0.1, 0.3, 37.0, 0.0)):
+        pixels, text = canvas_pixels(page, k), page.locator(".armbook-live-readout").nth(k).inner_text()
+        for name, value in (("x", x), ("y", y), ("yaw", yaw)) + ((("j1", j1),) if j1 is not None else ()):
+            got = move(page, k, name, value)
+        T = xyz_yaw_transform(x, y, 0.0, math.radians(yaw))
+        base.place(T)
+        q = arm.q
+        if j1 is not None:  # the slider's value, on its step grid
+            q[0] = math.radians(float(page.locator('.armbook-live input[data-name="j1"]').nth(0).input_value()))
+        arm.update(q)
+        p_tcp = arm.data.site_xpos[arm.site_id]
+        assert np.abs(np.array(got["base"]["R"]).reshape(3, 3) - T[:3, :3]).max() < 1e-12
+        assert np.abs(np.array(got["base"]["t"]) - T[:3, 3]).max() < 1e-12
+        assert np.abs(np.array(got["p"]) - p_tcp).max() < 1e-12
+        assert np.abs(np.array(got["base"]["tcp_base"]) - transform_point(invert_transform(T), p_tcp)).max() < 1e-12
+        assert np.abs(np.array(got["base"]["pick_world"]) - transform_point(T, PICK_POS_BASE)).max() < 1e-12
+        if (x, y, yaw) != (0.0, 0.0, 0.0):
+            assert canvas_pixels(page, k) != pixels, "the picture follows the base"
+            assert page.locator(".armbook-live-readout").nth(k).inner_text() != text
+    readout = page.locator(".armbook-live-readout").nth(k).inner_text()
+    assert "pick in world:" in readout and "T_world_base = [" in readout
+    assert problems == []
+    page.close()
+
+
+def test_chinese_pages_run_their_live_views_in_chinese(book, context):
+    page, problems = open_live(context, (book / "zh" / page_of("arm_explorer")).as_uri())
+    status = page.locator(".armbook-live-status").first.inner_text()
+    assert status.startswith("实时：MuJoCo "), status
+    readout = page.locator(".armbook-live-readout").first.inner_text()
+    assert "位置 p = (" in readout and "在世界坐标系中" in readout, readout
+    labels = page.evaluate("Array.from(document.querySelectorAll('.armbook-live label')).map(l => l.textContent)")
+    assert labels[-1] == "夹爪 [m]", labels
+    assert problems == []
+    page.close()
+
+
 @pytest.mark.parametrize("demo", ["arm6_jacobian_demo", "arm6_singularity_explorer"])
 def test_sigma_and_manipulability_match_python(book, context, demo):
     page, problems = open_live(context, (book / page_of(demo)).as_uri())

@@ -143,6 +143,28 @@ def _dh_frames(args: dict) -> dict:
     return spec
 
 
+def _base_frames(args: dict) -> dict:
+    from armbook.base import MovableBase
+    from armbook.demos.frames import BASE_CAMERA, BASE_FADE, BASE_SLIDERS
+    from armbook.models import name_to_id
+
+    arm = _arm("arm6", args["keyframe"], joints=ARM_JOINTS)
+    base = MovableBase(arm.model)
+    spec = arm_spec(arm, tr("A moved base: the world, base and tool frames, live"), args["camera"] or BASE_CAMERA,
+                    width=args["width"], height=args["height"])
+    labels = {"x": tr("base x [m]"), "y": tr("base y [m]"), "yaw": tr("base yaw [deg]")}
+    spec["sliders"] = [{"name": k, "label": labels[k], "unit": "deg" if k == "yaw" else "m", "base": i, "qpos": [],
+                        "min": lo, "max": hi, "step": step, "value": 0.0, "decimals": 0 if k == "yaw" else 2}
+                       for i, (k, (lo, hi, step)) in enumerate(BASE_SLIDERS.items())]
+    spec["sliders"].append({**joint_slider_spec(arm.joints[0], float(arm.q[0])), "step": 1.0, "decimals": 0})
+    spec["base"] = {"body": int(base.body), "pick": [float(v) for v in args["pick_base"]], "fade": BASE_FADE,
+                    "fade_bodies": [int(base.body), int(name_to_id(arm.model, "body", "link1"))],
+                    "frames": [{"frame": "world", "length": 0.45, "radius": 0.0035, "alpha": 0.8},  # as in JupyterLab
+                               {"frame": "base", "length": 0.28, "radius": 0.007, "alpha": 1.0},
+                               {"frame": "tool", "length": 0.12, "radius": 0.0045, "alpha": 1.0}]}
+    return spec
+
+
 def _jacobian(args: dict) -> dict:
     from armbook.demos.jacobian import AXIS_RGBA, ELLIPSOID_RGBA, VELOCITY_SCALE
 
@@ -238,6 +260,7 @@ def _lazy(module: str, name: str) -> Callable:
 #: the reader's own functions, which change a readout in JupyterLab but not the arm).
 LIVE = {
     "arm_explorer": (_lazy("armbook.demos.anatomy", "arm_explorer"), _explorer, ()),
+    "base_frames_explorer": (_lazy("armbook.demos.frames", "base_frames_explorer"), _base_frames, ()),
     "arm6_dh_frames": (_lazy("armbook.demos.fk", "arm6_dh_frames"), _dh_frames, ("fk",)),
     "mujoco_tip_trace": (_lazy("armbook.demos.workspace", "mujoco_tip_trace"), _tip_trace, ()),
     "arm6_jacobian_demo": (_lazy("armbook.demos.jacobian", "arm6_jacobian_demo"), _jacobian, ()),

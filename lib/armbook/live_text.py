@@ -11,7 +11,6 @@ from armbook.language import N_, tr
 
 #: Demos whose scrubbers stay the only form in the book, and why.
 PRE_RENDERED = {
-    "base_frames_explorer": N_("its sliders move the arm's base (a body pose), not a joint"),
     "two_link_fk": N_("a matplotlib drawing of the trigonometry, not a MuJoCo view"),
     "annulus_explorer": N_("a plot of the 2-link workspace, not a MuJoCo view"),
     "slice_explorer": N_("density plots of a million sampled configurations, not a MuJoCo view"),
@@ -53,4 +52,8 @@ def page_text() -> dict[str, str]:
         "rotation": tr("rotation matrix R = [{{R}}]"),
         "smallest": tr("smallest: J_pos {{pos}}, 6x{{n}} {{six}}"),
         "near_singular": tr(" &larr; (near) singular"),
+        "pick_base": tr("pick in base: {{p}} (fixed)"),
+        "pick_world": tr("pick in world: {{p}}"),
+        "tcp_base": tr("TCP in base: {{p}}"),
+        "tcp_world": tr("TCP in world: {{p}}"),
     }

@@ -49,7 +49,8 @@ const el = (tag, attrs = {}, text = "") => {
 class LiveDemo {
   constructor(mj, root, spec) {
     this.mj = mj; this.root = root; this.spec = spec;
-    this.model = compiled(mj, spec.model);
+    // a view that moves the model's base (body_pos, body_quat) gets a model of its own
+    this.model = spec.base ? mj.MjModel.from_xml_string(window.ARMBOOK_MODELS[spec.model]) : compiled(mj, spec.model);
     this.data = new mj.MjData(this.model);
     this.scratch = new mj.MjData(this.model); // for the IK comparisons of the tests
     const qpos = this.data.qpos;
@@ -100,6 +101,7 @@ class LiveDemo {
       this.view.scene.add(new Points(this.trace.geometry, new PointsMaterial({ color: 0xd01010, size: 3, sizeAttenuation: false })));
     }
     if (spec.hold) this.hold = this.view.addSphere(spec.hold.radius, spec.hold.rgba);
+    if (spec.base) this.buildBase(spec.base);
     if (spec.ik) {
       this.target = Float64Array.from(spec.ik.target);
       this.marker = this.view.addSphere(0.03, [0.1, 0.75, 0.2, 1]);
@@ -141,6 +143,9 @@ class LiveDemo {
         oin.value = x;
         out.textContent = x.toFixed(o.decimals);
       }
+    } else if (s.base !== undefined) {
+      this.baseValues[s.base] = v;
+      this.placeBase();
     } else if (s.target !== undefined) {
       this.target[s.target] = v;
       this.solve();
@@ -150,6 +155,47 @@ class LiveDemo {
       for (const a of s.qpos) qpos[a] = q;
     }
     this.update();
+  }
+
+  // The movable base (chapter 2): the pedestal and turret drawn translucent, the world, base and
+  // tool frames as arrows, the pick point as a sphere; sliders write body_pos/body_quat of the
+  // root body, as armbook.base.MovableBase does.
+  buildBase(b) {
+    this.baseValues = [0, 0, 0];
+    for (const [i, mesh] of this.view.geoms) {
+      if (!b.fade_bodies.includes(this.model.geom_bodyid[i])) continue;
+      mesh.material = mesh.material.clone();
+      Object.assign(mesh.material, { transparent: true, opacity: b.fade, depthWrite: false });
+    }
+    const axes = [[0.9, 0.1, 0.1], [0.1, 0.75, 0.1], [0.1, 0.2, 0.9]];
+    this.frames = b.frames.map((f) => ({ ...f, meshes: axes.map((c) => this.view.addSegment(f.radius, [...c, f.alpha])) }));
+    this.pick = this.view.addSphere(0.025, [1.0, 0.85, 0.0, 1.0]);
+    this.placeBase();
+  }
+
+  placeBase() {
+    const [x, y, yawDeg] = this.baseValues, b = this.spec.base.body, half = (yawDeg * Math.PI) / 360;
+    const pos = this.model.body_pos, quat = this.model.body_quat;
+    [pos[3 * b], pos[3 * b + 1], pos[3 * b + 2]] = [x, y, 0];
+    [quat[4 * b], quat[4 * b + 1], quat[4 * b + 2], quat[4 * b + 3]] = [Math.cos(half), 0, 0, Math.sin(half)];
+  }
+
+  // T_world_base as MuJoCo computed it (the root body's frame), the pick point in the world, the TCP in the base.
+  baseNumbers(p_tcp) {
+    const b = this.spec.base.body, d = this.data;
+    const R = Array.from(d.xmat.slice(9 * b, 9 * b + 9)), t = Array.from(d.xpos.slice(3 * b, 3 * b + 3));
+    const pk = this.spec.base.pick, rel = [0, 1, 2].map((k) => p_tcp[k] - t[k]);
+    return { R, t, pick_world: [0, 1, 2].map((r) => R[3 * r] * pk[0] + R[3 * r + 1] * pk[1] + R[3 * r + 2] * pk[2] + t[r]),
+             tcp_base: [0, 1, 2].map((c) => R[c] * rel[0] + R[3 + c] * rel[1] + R[6 + c] * rel[2]) };
+  }
+
+  placeFrames(v) {
+    const poses = { world: { R: [1, 0, 0, 0, 1, 0, 0, 0, 1], t: [0, 0, 0] }, base: v.base, tool: { R: v.R, t: v.p } };
+    for (const f of this.frames) {
+      const { R, t } = poses[f.frame];
+      f.meshes.forEach((mesh, k) => ModelScene.placeSegment(mesh, t, [0, 1, 2].map((r) => t[r] + f.length * R[3 * r + k])));
+    }
+    this.pick.position.set(...v.base.pick_world);
   }
 
   setTarget(p) {
@@ -218,6 +264,7 @@ class LiveDemo {
       out.sigma6 = singularValues(J6, 6, n);
     }
     if (this.ikResult) out.ik = this.ikResult;
+    if (this.spec.base) out.base = this.baseNumbers(p);
     return out;
   }
 
@@ -234,6 +281,7 @@ class LiveDemo {
     if (this.ellipsoid) this.placeEllipsoid(v);
     if (this.trace) this.addTracePoint(v.p);
     if (this.hold) this.hold.position.set(...this.spec.hold.p);
+    if (v.base) this.placeFrames(v);
     if (this.marker) {
       this.marker.position.set(...this.target);
       this.marker.material.color.setRGB(...(this.ikResult.success ? [0.1, 0.75, 0.2] : [0.85, 0.1, 0.1]));
@@ -270,6 +318,14 @@ class LiveDemo {
         residual: (r.residual * 1000).toPrecision(3), reason: text[r.reason] ?? r.reason });
       parts.push(`<div><b style="color:${r.success ? "green" : "#c00"}">${T(text, r.success ? "reached" : "not_reached")}</b> ${said}</div>` +
         `<div>q = (${deg}) deg</div><div style='font-size:90%'>${T(text, "drag")}</div>`);
+    }
+    if (v.base) {
+      const b = v.base, rows = [0, 3, 6].map((i) => list(b.R.slice(i, i + 3), 3) + `, ${fmt(b.t[i / 3], 3)}`).join("; ");
+      parts.push(`<div>${T(text, "pick_base", { p: list(this.spec.base.pick, 3) })}</div>` +
+        `<div>${T(text, "pick_world", { p: list(b.pick_world, 3) })}</div>` +
+        `<div>${T(text, "tcp_base", { p: list(b.tcp_base, 3) })}</div>` +
+        `<div>${T(text, "tcp_world", { p: list(v.p, 3) })}</div>` +
+        `<div>T_world_base = [${rows}; 0, 0, 0, 1]</div>`);
     }
     if (this.spec.hold) {
       const h = this.spec.hold.p, drift = Math.hypot(v.p[0] - h[0], v.p[1] - h[1], v.p[2] - h[2]);

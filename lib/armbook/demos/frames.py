@@ -42,6 +42,13 @@ def add_frame(scene: mujoco.MjvScene, T_world_frame, length: float, width: float
         add_arrow(scene, origin, origin + length * T[:3, k], width=width, rgba=(*rgba[:3], alpha))
 
 
+#: The base explorer's view, and how translucent it draws the pedestal and the turret.
+BASE_CAMERA = FreeCamera(lookat=(0.0, 0.0, 0.3), distance=1.8, azimuth=150.0, elevation=-48.0)
+BASE_FADE = 0.35
+#: Its sliders: base x, y (m) and yaw (deg), each (min, max, step).
+BASE_SLIDERS = {"x": (-0.4, 0.4, 0.01), "y": (-0.4, 0.4, 0.01), "yaw": (-180.0, 180.0, 1.0)}
+
+
 def _fade_bodies(model: mujoco.MjModel, bodies: list[int], alpha: float):
     """An overlay that makes the geoms of ``bodies`` translucent, so that frames inside them show."""
     geoms = {g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in bodies}
@@ -86,13 +93,13 @@ def base_frames_explorer(keyframe: str = HOVER_KEYFRAME, pick_base=PICK_POS_BASE
         add_frame(scene, site_pose(model, data, tool).T, 0.12, width=0.009)
         add_sphere(scene, state["p_pick_world"], 0.025, rgba=(1.0, 0.85, 0.0, 1.0))
 
-    camera = camera or FreeCamera(lookat=(0.0, 0.0, 0.3), distance=1.8, azimuth=150.0, elevation=-48.0)
-    fade = _fade_bodies(model, [base.body, name_to_id(model, "body", "link1")], 0.35)
+    camera = camera or BASE_CAMERA
+    fade = _fade_bodies(model, [base.body, name_to_id(model, "body", "link1")], BASE_FADE)
 
+    labels = {"x": tr("base x [m]"), "y": tr("base y [m]"), "yaw": tr("base yaw [deg]")}
     controls = {
-        "x": value_slider(tr("base x [m]"), 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
-        "y": value_slider(tr("base y [m]"), 0.0, -0.4, 0.4, 0.01, ".2f", label_width="90px"),
-        "yaw": value_slider(tr("base yaw [deg]"), 0.0, -180.0, 180.0, 1.0, ".0f", label_width="90px"),
+        **{k: value_slider(labels[k], 0.0, lo, hi, step, ".0f" if k == "yaw" else ".2f", label_width="90px")
+           for k, (lo, hi, step) in BASE_SLIDERS.items()},
         "j1": value_slider("j1 [deg]", round(math.degrees(arm.q[0]), 9), math.degrees(j1.lower), math.degrees(j1.upper), 1.0, ".0f",
                            label_width="90px"),
     }

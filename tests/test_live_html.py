@@ -21,7 +21,7 @@ import pytest
 from armbook.export import book_notebooks, build_book, page_name
 from armbook.ik import IKSolver
 from armbook.jacobian import manipulability
-from armbook.live import attach_live, demo_call, random_configurations
+from armbook.live import attach_live, demo_call, random_configurations, recorded_inputs
 from armbook.models import available_models, load_model
 from browser import CHROMIUM_ARGS, require_browser
 
@@ -205,6 +205,35 @@ def test_moving_the_base_carries_the_arm_and_its_frames_as_python_does(book, con
             assert page.locator(".armbook-live-readout").nth(k).inner_text() != text
     readout = page.locator(".armbook-live-readout").nth(k).inner_text()
     assert "pick in world:" in readout and "T_world_base = [" in readout
+    assert problems == []
+    page.close()
+
+
+def test_the_solution_browser_draws_every_analytic_solution_at_the_target(book, context):
+    """Chapter 8's solution browser, live: its inputs (the target pose, computed in the notebook)
+    come from the stored output; each solution, drawn by MuJoCo in the page, puts the TCP on the
+    target, and its joint values are Python's closed form to 1e-12."""
+    from armbook.ik_analytic import SphericalWristIK
+
+    page, problems = open_live(context, (book / page_of("solution_browser")).as_uri())
+    k = page.evaluate("armbookLive.demos.findIndex(d => d && d.spec.solutions)")
+    assert k >= 0, "the solution browser runs live"
+    spec = page.evaluate("k => armbookLive.demos[k].spec", k)
+    model = load_model("arm6")
+    T = np.array(spec["solutions"]["target"])
+    stored = [recorded_inputs("".join(o.get("data", {}).get("text/html", "")))
+              for nb in book_notebooks() for c in nbformat.read(nb, as_version=4).cells
+              if c.cell_type == "code" and "solution_browser(" in c.source for o in c.outputs]
+    inputs = next(i for i in stored if i)
+    solutions = SphericalWristIK(model, "end_effector").solve(np.array(inputs["T_world_tcp"])).solutions
+    assert len(spec["solutions"]["names"]) == len(solutions) == 8
+    for i, solution in enumerate(solutions):
+        got = move(page, k, "solution", i)
+        q = np.array([got["qpos"][a] for a in spec["sliders"][0]["qpos"]])
+        assert np.abs(q - solution.q).max() < 1e-12, f"solution {i}"
+        assert np.linalg.norm(np.array(got["p"]) - T) < 1e-9, f"solution {i} misses the target"
+        readout = page.locator(".armbook-live-readout").nth(k).inner_text()
+        assert f"solution {i} of 8" in readout and solution.branch in readout
     assert problems == []
     page.close()
 

@@ -30,6 +30,9 @@ import numpy as np
 from armbook.errors import InputValueError
 from armbook.language import tr
 
+#: The class of the stored ``<script>`` that holds a demo's inputs (:attr:`Demo.inputs`).
+INPUTS_CLASS = "armbook-demo-inputs"
+
 _MIME = {"jpeg": "image/jpeg", "jpg": "image/jpeg", "png": "image/png"}
 
 
@@ -109,7 +112,9 @@ class Demo:
 
     ``images`` are the Image widgets whose pictures make a frame; ``controls`` are the
     widgets a scrubber may move, by name; ``caption`` is an optional HTML/Label widget
-    whose text is stored with each frame (a live readout, say).
+    whose text is stored with each frame (a live readout, say). ``inputs`` are the demo's
+    arguments as plain data (numbers, lists), stored with the scrubbers, so that the HTML book
+    can rebuild the demo live where the notebook computed them (:mod:`armbook.live`).
     """
 
     def __init__(
@@ -118,11 +123,13 @@ class Demo:
         images: Sequence[widgets.Image],
         controls: Mapping[str, widgets.ValueWidget],
         caption: widgets.ValueWidget | None = None,
+        inputs: Mapping[str, object] | None = None,
     ) -> None:
         self.widget = widget
         self.images = list(images)
         self.controls = dict(controls)
         self.caption = caption
+        self.inputs = dict(inputs or {})
         self.scrubbers: list[Scrubber] = []
 
     def offline(self, name: str, values: Sequence[float], title: str | None = None,
@@ -170,8 +177,10 @@ class Demo:
         return self
 
     def offline_html(self) -> str:
-        """All recorded scrubbers as one HTML fragment."""
-        return "\n".join(s.html() for s in self.scrubbers)
+        """All recorded scrubbers as one HTML fragment (and the demo's inputs, where it has them)."""
+        inputs = ([f'<script type="application/json" class="{INPUTS_CLASS}">'
+                   + json.dumps(self.inputs).replace("</", "<\\/") + "</script>"] if self.inputs else [])
+        return "\n".join([s.html() for s in self.scrubbers] + inputs)
 
     def _repr_mimebundle_(self, **kwargs):
         bundle = self.widget._repr_mimebundle_(**kwargs)

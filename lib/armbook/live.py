@@ -27,6 +27,7 @@ import html
 import inspect
 import json
 import math
+import re
 import shutil
 from collections.abc import Callable
 from pathlib import Path
@@ -34,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from armbook.arm import ArmState
+from armbook.interactive import INPUTS_CLASS
 from armbook.joints import Joint, scalar_joints
 from armbook.language import tr
 from armbook.live_text import COMPUTED_ARGUMENTS, PRE_RENDERED, SINGULARITY_KINDS, page_text
@@ -211,6 +213,23 @@ def _follow(args: dict) -> dict:
     return spec
 
 
+def _solutions(args: dict) -> dict:
+    from armbook.demos.ik import CAMERA
+    from armbook.ik_analytic import SphericalWristIK
+
+    arm = _arm("arm6", joints=ARM_JOINTS)
+    result = SphericalWristIK(arm.model, "end_effector").solve(np.array(args["T_world_tcp"], dtype=float))
+    Q = np.array([s.q for s in result.solutions])
+    arm.update_unchecked(Q[0])
+    spec = arm_spec(arm, tr("The analytic solutions for the target pose, drawn by MuJoCo in your browser"),
+                    args["camera"] if args["camera"] is not None else CAMERA)
+    spec["sliders"].insert(0, path_slider("solution", tr("solution"), range(len(Q)), Q, arm.joints, 0, 0))
+    spec["solutions"] = {"target": [float(v) for v in result.target[:3, 3]],
+                         "names": [s.describe() for s in result.solutions],
+                         "within_limits": [bool(s.within_limits) for s in result.solutions]}
+    return spec
+
+
 def path_slider(name: str, label: str, values, Q, joints, start: int, decimals: int, **extra) -> dict:
     """A slider over a stored path of configurations ``Q`` (one row per value), for the page script."""
     return {"name": name, "label": label, "unit": "", "qpos": [int(j.qpos_adr) for j in joints], "min": 0,
@@ -266,6 +285,7 @@ LIVE = {
     "arm6_jacobian_demo": (_lazy("armbook.demos.jacobian", "arm6_jacobian_demo"), _jacobian, ()),
     "arm6_singularity_explorer": (_lazy("armbook.demos.singularity", "arm6_singularity_explorer"), _singularity, ()),
     "follow_target": (_lazy("armbook.demos.ik", "follow_target"), _follow, ()),
+    "solution_browser": (_lazy("armbook.demos.ik", "solution_browser"), _solutions, ()),
     "self_motion_explorer": (_lazy("armbook.demos.redundancy", "self_motion_explorer"), _self_motion, ("projector",)),
 }
 
@@ -305,6 +325,12 @@ def demo_call(source: str) -> tuple[str, dict] | None:
         bound.apply_defaults()
         return name, dict(bound.arguments)
     return None
+
+
+def recorded_inputs(output_html: str) -> dict:
+    """The inputs a demo stored with its scrubbers (:attr:`armbook.interactive.Demo.inputs`), or {}."""
+    match = re.search(rf'<script type="application/json" class="{INPUTS_CLASS}">(.*?)</script>', output_html, re.S)
+    return json.loads(match.group(1)) if match else {}
 
 
 def live_html(spec: dict, fallback: str) -> str:
@@ -361,6 +387,8 @@ def attach_live(nb) -> int:
                 out["data"]["text/html"] = prerendered_html(tr(PRE_RENDERED[name]), "".join(text))
             elif name in LIVE:
                 _, args = demo_call(cell.source)
+                args.update({k: v for k, v in recorded_inputs("".join(text)).items()
+                             if isinstance(args.get(k), _NotLiteral)})  # what the notebook computed, as the demo stored it
                 computed = [k for k, v in args.items() if isinstance(v, _NotLiteral) and k not in LIVE[name][2]]
                 if computed:
                     out["data"]["text/html"] = prerendered_html(tr(COMPUTED_ARGUMENTS, names=", ".join(computed)), "".join(text))

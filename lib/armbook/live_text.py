@@ -16,7 +16,6 @@ PRE_RENDERED = {
     "slice_explorer": N_("density plots of a million sampled configurations, not a MuJoCo view"),
     "planar_jacobian_demo": N_("a plot of the planar arm and its ellipse, not a MuJoCo view"),
     "sweep_explorer": N_("plots of a numeric sweep (ε, λ), not a MuJoCo view"),
-    "solution_browser": N_("it steps through the analytic IK solutions, and the analytic solver is not ported to the browser"),
     "pick_place_panel": N_("a pick and place planned and run on physics in Python; the frames replay the recorded run"),
 }
 
@@ -56,4 +55,6 @@ def page_text() -> dict[str, str]:
         "pick_world": tr("pick in world: {{p}}"),
         "tcp_base": tr("TCP in base: {{p}}"),
         "tcp_world": tr("TCP in world: {{p}}"),
+        "solution": tr("solution {{k}} of {{n}}: {{name}}"),
+        "target_distance": tr("TCP from the target (MuJoCo in this page): {{d}} m"),
     }

@@ -102,6 +102,7 @@ class LiveDemo {
     }
     if (spec.hold) this.hold = this.view.addSphere(spec.hold.radius, spec.hold.rgba);
     if (spec.base) this.buildBase(spec.base);
+    if (spec.solutions) this.goal = this.view.addSphere(0.018, [1.0, 0.55, 0.0, 0.8]);
     if (spec.ik) {
       this.target = Float64Array.from(spec.ik.target);
       this.marker = this.view.addSphere(0.03, [0.1, 0.75, 0.2, 1]);
@@ -282,6 +283,7 @@ class LiveDemo {
     if (this.trace) this.addTracePoint(v.p);
     if (this.hold) this.hold.position.set(...this.spec.hold.p);
     if (v.base) this.placeFrames(v);
+    if (this.goal) this.goal.position.set(...this.spec.solutions.target);
     if (this.marker) {
       this.marker.position.set(...this.target);
       this.marker.material.color.setRGB(...(this.ikResult.success ? [0.1, 0.75, 0.2] : [0.85, 0.1, 0.1]));
@@ -318,6 +320,13 @@ class LiveDemo {
         residual: (r.residual * 1000).toPrecision(3), reason: text[r.reason] ?? r.reason });
       parts.push(`<div><b style="color:${r.success ? "green" : "#c00"}">${T(text, r.success ? "reached" : "not_reached")}</b> ${said}</div>` +
         `<div>q = (${deg}) deg</div><div style='font-size:90%'>${T(text, "drag")}</div>`);
+    }
+    if (this.spec.solutions) {
+      const sol = this.spec.solutions, k = this.pathIndex ?? 0, g = sol.target;
+      const d = Math.hypot(v.p[0] - g[0], v.p[1] - g[1], v.p[2] - g[2]);
+      parts.push(`<div style="white-space:pre;color:${sol.within_limits[k] ? "inherit" : "#c00"}">` +
+        `${T(text, "solution", { k, n: sol.names.length, name: sol.names[k] })}</div>` +
+        `<div>${T(text, "target_distance", { d: `<b class="armbook-target-distance">${d.toExponential(1)}</b>` })}</div>`);
     }
     if (v.base) {
       const b = v.base, rows = [0, 3, 6].map((i) => list(b.R.slice(i, i + 3), 3) + `, ${fmt(b.t[i / 3], 3)}`).join("; ");

@@ -144,7 +144,8 @@ def solution_browser(T_world_tcp, *, camera: str | FreeCamera = CAMERA) -> Demo:
     index.observe(show, names="value")
     show()
     box = widgets.VBox([widgets.HBox([view.image, widgets.VBox([index, readout])])])
-    return Demo(box, images=[view.image], controls={"solution": index}, caption=readout)
+    return Demo(box, images=[view.image], controls={"solution": index}, caption=readout,
+                inputs={"T_world_tcp": T.tolist()})
 
 
 def solutions_table(result: AnalyticIK, highlight: int | None = None) -> str:

@@ -23,7 +23,7 @@ MAX_LINES = 400
 #: The upper layers, in order: a module may import from its own layer and the ones before it.
 #: Everything else in armbook (the core and the concept modules) is layer 0.
 LAYERS = {"armbook.studies": 1, "armbook.exercises": 2, "armbook.interactive": 3, "armbook.demos": 3,
-          "armbook.export": 4, "armbook.live": 4, "armbook.authoring": 4, "armbook.outline": 4,
+          "armbook.export": 4, "armbook.live": 4, "armbook.live_specs": 4, "armbook.authoring": 4, "armbook.outline": 4,
           "armbook.translation": 4, "armbook.translation_checks": 4, "armbook.translate": 4}
 
 

@@ -271,8 +271,12 @@ def register_chinese_search() -> None:
     ChineseStemmer`` (undefined: a page error, and no search). The subclass only gives the
     stemmer its real name; words are still cut by jieba.
     """
+    import logging
+
     from sphinx import search
     from sphinx.search.zh import SearchChinese
+
+    logging.getLogger("jieba").setLevel(logging.WARNING)  # its dictionary-loading chatter is not a reader's concern
 
     class SearchChineseFixed(SearchChinese):
         language_name = "English"  # the JS stemmer class it loads: english-stemmer.js defines EnglishStemmer

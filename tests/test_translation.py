@@ -52,7 +52,7 @@ def test_every_chapter_exists_in_chinese_with_the_same_code(english):
 
 
 @pytest.mark.parametrize("english", english_notebooks(), ids=lambda p: p.stem)
-def test_the_chinese_pair_is_in_sync(english, tmp_path):
+def test_the_chinese_pair_is_in_sync(english):
     import jupytext
 
     zh = chinese_path(english)
@@ -101,6 +101,23 @@ def test_markdown_is_cut_into_paragraphs_headings_items_rows_and_fences():
         "```\na --> b\n```", "<details><summary>Hint</summary>", "Look at the radii."]
     kept = [u.text for u in markdown_units(SAMPLE) if not u.message]
     assert kept == ["|---|---|", "$$x = L_1 \\sin q_1$$", "</details>"]
+
+
+def test_a_quote_is_one_message_and_keeps_its_marker():
+    quote = "> A quote over\n> two lines.\n\nAfter it."
+    assert markdown_messages(quote) == ["A quote over two lines.", "After it."]
+    assert translate_markdown(quote, lambda m: m.upper()) == "> A QUOTE OVER TWO LINES.\n\nAFTER IT."
+
+
+def test_pad_counts_a_chinese_character_as_two_columns():
+    assert language.pad("雅可比", 8) + "|" == "雅可比  |"
+    assert language.pad("ab", 4, align=">") == "  ab"
+    with pytest.raises(ValueError, match="align"):
+        language.pad("ab", 4, align="^")
+    with pytest.raises(ValueError, match="width"):
+        language.pad("ab", 2.5)
+    with pytest.raises(TypeError, match="text must be a string"):
+        language.text_width(None)
 
 
 def test_translated_markdown_keeps_the_structure():

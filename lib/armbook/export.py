@@ -316,7 +316,7 @@ def build_book(out_dir: Path, notebooks: list[Path] | None = None, quiet: bool =
             continue
         other = "zh" if language == "en" else "en"
         counterparts = frozenset(p.stem for p in editions[other]) if other in languages else frozenset()
-        target = out_dir / LANGUAGE_DIRS[language] if LANGUAGE_DIRS[language] else out_dir
+        target = out_dir / LANGUAGE_DIRS[language]  # "" for English: out_dir itself
         shared = "../../_static/" if language != "en" and editions["en"] and "en" in languages else ""
         with in_language(language):
             pages += _build_edition(target, editions[language], language, counterparts, quiet, shared)

@@ -28,6 +28,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from armbook._checks import whole_number
 from armbook.errors import InputTypeError, InputValueError
 
 #: The languages the book is written in; English is the source.
@@ -121,8 +122,9 @@ def tr(message: str, /, **values) -> str:
 
 def translated(text: str) -> str:
     """``text`` in the reader's language where a catalog holds it (a label marked with :func:`N_`,
-    passed in by a notebook cell), else ``text`` as it is. Unlike :func:`tr` nothing is formatted:
-    the text may come from a reader's cell, braces and all."""
+    passed in by a notebook cell), else ``text`` as it is (also when it is not a string: a label
+    left out, ``None``). Unlike :func:`tr` nothing is formatted: the text may come from a reader's
+    cell, braces and all."""
     if not isinstance(text, str) or _state["language"] != "zh":
         return text
     return _zh_catalog().get(text) or text
@@ -130,12 +132,17 @@ def translated(text: str) -> str:
 
 def text_width(text: str) -> int:
     """How many columns ``text`` takes in a monospace font: a wide (CJK) character takes two."""
+    if not isinstance(text, str):
+        raise InputTypeError(f"text must be a string, got {text!r}")
     return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
 
 
 def pad(text: str, width: int, align: str = "<") -> str:
     """``text`` filled with spaces to ``width`` monospace columns, left (``"<"``) or right (``">"``)
     aligned: ``f"{text:<{width}}"`` for text with Chinese characters in it."""
+    if align not in ("<", ">"):
+        raise InputValueError(f"align must be '<' (left) or '>' (right), got {align!r}")
+    width = whole_number("width", width, minimum=0)
     fill = " " * max(0, width - text_width(text))
     return fill + text if align == ">" else text + fill
 

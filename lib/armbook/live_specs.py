@@ -97,7 +97,7 @@ def dh_frames_spec(args: dict) -> dict:
 
 def base_frames_spec(args: dict) -> dict:
     from armbook.base import MovableBase
-    from armbook.demos.frames import BASE_CAMERA, BASE_FADE, BASE_SLIDERS
+    from armbook.demos.frames import BASE_CAMERA, BASE_FADE, BASE_FRAMES, BASE_SLIDERS, PICK_MARKER
     from armbook.models import name_to_id
 
     arm = _arm("arm6", args["keyframe"], joints=ARM_JOINTS)
@@ -111,9 +111,9 @@ def base_frames_spec(args: dict) -> dict:
     spec["sliders"].append({**joint_slider_spec(arm.joints[0], float(arm.q[0])), "step": 1.0, "decimals": 0})
     spec["base"] = {"body": int(base.body), "pick": [float(v) for v in args["pick_base"]], "fade": BASE_FADE,
                     "fade_bodies": [int(base.body), int(name_to_id(arm.model, "body", "link1"))],
-                    "frames": [{"frame": "world", "length": 0.45, "radius": 0.0035, "alpha": 0.8},  # as in JupyterLab
-                               {"frame": "base", "length": 0.28, "radius": 0.007, "alpha": 1.0},
-                               {"frame": "tool", "length": 0.12, "radius": 0.0045, "alpha": 1.0}]}
+                    "frames": [{"frame": f, "length": length, "radius": width / 2, "alpha": alpha}
+                               for f, length, width, alpha in BASE_FRAMES],
+                    "pick_marker": {"radius": PICK_MARKER[0], "rgba": list(PICK_MARKER[1])}}
     return spec
 
 
@@ -164,7 +164,6 @@ def follow_spec(args: dict) -> dict:
 
 
 def solutions_spec(args: dict) -> dict:
-    from armbook.demos.ik import CAMERA
     from armbook.ik_analytic import SphericalWristIK
 
     arm = _arm("arm6", joints=ARM_JOINTS)
@@ -172,7 +171,7 @@ def solutions_spec(args: dict) -> dict:
     Q = np.array([s.q for s in result.solutions])
     arm.update_unchecked(Q[0])
     spec = arm_spec(arm, tr("The analytic solutions for the target pose, drawn by MuJoCo in your browser"),
-                    args["camera"] if args["camera"] is not None else CAMERA)
+                    args["camera"])
     spec["sliders"].insert(0, path_slider("solution", tr("solution"), range(len(Q)), Q, arm.joints, 0, 0))
     spec["solutions"] = {"target": [float(v) for v in result.target[:3, 3]],
                          "names": [s.describe() for s in result.solutions],

@@ -98,12 +98,13 @@ def _block_units(lines: list[str]) -> list[Unit]:
             prefix, parts = m.group(1), [m.group(2).strip()]
             if _HEADING.match(line):
                 close()
-        elif (m := _QUOTE.match(line)) and (prefix is None or not prefix.lstrip().startswith(">")):
-            close()
-            prefix, parts = m.group(1), [m.group(2).strip()]
+        elif m := _QUOTE.match(line):  # a quote's lines join into one message, as a paragraph's do
+            if prefix is None or not prefix.lstrip().startswith(">"):
+                close()
+                prefix, parts = m.group(1), []
+            parts.append(m.group(2).strip())
         elif prefix is not None:
-            parts.append(_QUOTE.match(line).group(2).strip() if prefix.lstrip().startswith(">") and
-                         _QUOTE.match(line) else stripped)
+            parts.append(stripped)
         else:
             prefix, parts = re.match(r"^\s*", line).group(0), [stripped]
     close()

@@ -16,7 +16,7 @@ from pathlib import Path
 from armbook.language import read_po
 from armbook.translation import (
     REPO_ROOT,
-    _select,
+    select_notebooks,
     chinese_notebook,
     chinese_path,
     code_catalog_path,
@@ -119,7 +119,7 @@ def check(chapters: list[str] | None = None) -> list[Problem]:
 
     chapters = chapters or []
     problems, pairs = [], []
-    for english in _select(english_notebooks(), chapters):
+    for english in select_notebooks(english_notebooks(), chapters):
         path = notebook_catalog_path(english)
         expected = [m for m, _ in notebook_messages(english)]
         problems += catalog_problems(path, expected, code=False)
@@ -134,15 +134,14 @@ def check(chapters: list[str] | None = None) -> list[Problem]:
                                     "out of date with the English notebook or its catalog: run ./book translate build"))
     problems += orphan_catalogs() if not chapters else []
     seen: dict[str, tuple[str, str]] = {}
-    if chapters is not None:
-        for module, source in selected_modules(chapters).items():
-            path = code_catalog_path(module)
-            problems += catalog_problems(path, [m for m, _ in code_messages(source)], code=True)
-            for message, text in translations(path).items():
-                pairs.append((str(path.relative_to(REPO_ROOT)), message, text))
-                if message in seen and seen[message][1] != text:
-                    problems.append(Problem(str(path.relative_to(REPO_ROOT)),
-                                            f"{message[:50]!r} is translated differently in {seen[message][0]}"))
-                seen.setdefault(message, (module, text))
+    for module, source in selected_modules(chapters).items():
+        path = code_catalog_path(module)
+        problems += catalog_problems(path, [m for m, _ in code_messages(source)], code=True)
+        for message, text in translations(path).items():
+            pairs.append((str(path.relative_to(REPO_ROOT)), message, text))
+            if message in seen and seen[message][1] != text:
+                problems.append(Problem(str(path.relative_to(REPO_ROOT)),
+                                        f"{message[:50]!r} is translated differently in {seen[message][0]}"))
+            seen.setdefault(message, (module, text))
     problems += term_problems(pairs)
     return problems

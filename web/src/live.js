@@ -170,7 +170,7 @@ class LiveDemo {
     }
     const axes = [[0.9, 0.1, 0.1], [0.1, 0.75, 0.1], [0.1, 0.2, 0.9]];
     this.frames = b.frames.map((f) => ({ ...f, meshes: axes.map((c) => this.view.addSegment(f.radius, [...c, f.alpha])) }));
-    this.pick = this.view.addSphere(0.025, [1.0, 0.85, 0.0, 1.0]);
+    this.pick = this.view.addSphere(b.pick_marker.radius, b.pick_marker.rgba);
     this.placeBase();
   }
 

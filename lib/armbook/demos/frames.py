@@ -47,6 +47,9 @@ BASE_CAMERA = FreeCamera(lookat=(0.0, 0.0, 0.3), distance=1.8, azimuth=150.0, el
 BASE_FADE = 0.35
 #: Its sliders: base x, y (m) and yaw (deg), each (min, max, step).
 BASE_SLIDERS = {"x": (-0.4, 0.4, 0.01), "y": (-0.4, 0.4, 0.01), "yaw": (-180.0, 180.0, 1.0)}
+#: The frames it draws: (frame, arrow length (m), arrow width (m), opacity); and the pick point (radius m, RGBA).
+BASE_FRAMES = (("world", 0.45, 0.007, 0.8), ("base", 0.28, 0.014, 1.0), ("tool", 0.12, 0.009, 1.0))
+PICK_MARKER = (0.025, (1.0, 0.85, 0.0, 1.0))
 
 
 def _fade_bodies(model: mujoco.MjModel, bodies: list[int], alpha: float):
@@ -88,10 +91,10 @@ def base_frames_explorer(keyframe: str = HOVER_KEYFRAME, pick_base=PICK_POS_BASE
     state = {}
 
     def frames_overlay(scene: mujoco.MjvScene) -> None:
-        add_frame(scene, np.eye(4), 0.45, width=0.007, alpha=0.8)
-        add_frame(scene, state["T_world_base"], 0.28, width=0.014)
-        add_frame(scene, site_pose(model, data, tool).T, 0.12, width=0.009)
-        add_sphere(scene, state["p_pick_world"], 0.025, rgba=(1.0, 0.85, 0.0, 1.0))
+        poses = {"world": np.eye(4), "base": state["T_world_base"], "tool": site_pose(model, data, tool).T}
+        for frame, length, width, alpha in BASE_FRAMES:
+            add_frame(scene, poses[frame], length, width=width, alpha=alpha)
+        add_sphere(scene, state["p_pick_world"], PICK_MARKER[0], rgba=PICK_MARKER[1])
 
     camera = camera or BASE_CAMERA
     fade = _fade_bodies(model, [base.body, name_to_id(model, "body", "link1")], BASE_FADE)
